@@ -1,0 +1,46 @@
+// The `aerl` command-line program: parses the subcommand and turns errors into exit codes.
+//   0: success; 2: bad usage or bad input (one line on stderr); 1: an internal error.
+
+#include <exception>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+
+#include "bench/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"aerl: adaptive evolutionary reinforcement learning with early termination.\n"
+               "Environments, rollouts, training and benchmarks of the AERL suite.",
+               "aerl"};
+  app.require_subcommand(1);
+  app.failure_message(CLI::FailureMessage::simple);
+  aerl::cli::add_envs_command(app);
+  aerl::cli::add_rollout_command(app);
+
+  try {
+    // CLI11 would report an unknown first word as a missing subcommand; name it instead.
+    if (argc > 1 && argv[1][0] != '-') {
+      const auto known = app.get_subcommands([&](CLI::App* sub) { return sub->get_name() == argv[1]; });
+      if (known.empty()) {
+        std::string names;
+        for (const CLI::App* sub : app.get_subcommands({})) names += " " + sub->get_name();
+        throw std::invalid_argument(std::string("unknown command '") + argv[1] + "'; commands:" + names);
+      }
+    }
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "aerl: " << e.what() << " (see aerl --help)\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "aerl: " << e.what() << '\n';
+    return 2;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "aerl: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "aerl: internal error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

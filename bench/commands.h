@@ -1,0 +1,14 @@
+#pragma once
+/// @file The subcommands of the `aerl` program; each adds itself to the application.
+
+#include <CLI/CLI.hpp>
+
+namespace aerl::cli {
+
+/// `aerl envs`: the table of registered environments.
+void add_envs_command(CLI::App& app);
+
+/// `aerl rollout`: runs a policy for some episodes and summarises them.
+void add_rollout_command(CLI::App& app);
+
+}  // namespace aerl::cli

@@ -1,0 +1,16 @@
+#pragma once
+/// @file Policies named on the command line.
+
+#include <memory>
+#include <string_view>
+
+#include "core/policy.h"
+#include "envs/registry.h"
+
+namespace aerl::cli {
+
+/// The policy `name` for `entry`: "zero", "random" or "heuristic" (the env's reference
+/// controller). Throws std::invalid_argument naming the accepted values otherwise.
+std::unique_ptr<Policy> make_policy(std::string_view name, const EnvEntry& entry);
+
+}  // namespace aerl::cli

@@ -1,0 +1,108 @@
+// `aerl rollout`: runs K episodes of a policy (seeds N, N+1, ...) and summarises their returns.
+
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bench/commands.h"
+#include "bench/policy_factory.h"
+#include "bench/trace_csv.h"
+#include "core/rollout.h"
+#include "envs/registry.h"
+
+namespace aerl::cli {
+namespace {
+
+/// The options of one `aerl rollout` call.
+struct RolloutOptions {
+  std::string env;
+  std::uint64_t seed = 0;
+  int episodes = 1;
+  std::string policy = "random";
+  std::string trace;
+  bool json = false;
+};
+
+std::string ending(const Episode& e) {
+  if (e.terminated) return "terminated";
+  return std::string("truncated (") + to_string(e.truncation) + ")";
+}
+
+void print_text(const RolloutOptions& options, const std::vector<Episode>& episodes) {
+  const ReturnStats stats = return_stats(episodes);
+  std::cout << options.env << ": " << episodes.size() << " episode(s) of policy '"
+            << options.policy << "'\n";
+  std::cout << std::right << std::setw(8) << "episode" << std::setw(22) << "seed" << std::setw(14)
+            << "return" << std::setw(8) << "length" << "  end\n";
+  for (std::size_t i = 0; i < episodes.size(); ++i) {
+    const Episode& e = episodes[i];
+    std::cout << std::setw(8) << i << std::setw(22) << e.seed << std::setw(14) << std::fixed
+              << std::setprecision(3) << e.total_reward << std::setw(8) << e.length << "  "
+              << ending(e) << '\n';
+  }
+  std::cout << "mean return " << std::setprecision(3) << stats.mean << " ± " << stats.std
+            << " (std over " << episodes.size() << " episodes)\n";
+}
+
+void print_json(const RolloutOptions& options, const std::vector<Episode>& episodes) {
+  const ReturnStats stats = return_stats(episodes);
+  nlohmann::ordered_json j;
+  j["env"] = options.env;
+  j["episodes"] = nlohmann::ordered_json::array();
+  for (const Episode& e : episodes) {
+    j["episodes"].push_back({{"return", e.total_reward},
+                             {"length", e.length},
+                             {"terminated", e.terminated},
+                             {"truncated", e.truncated}});
+  }
+  j["mean_return"] = stats.mean;
+  j["std_return"] = stats.std;
+  std::cout << j.dump() << '\n';
+}
+
+void run(const RolloutOptions& options) {
+  const EnvEntry& entry = find_env(options.env);
+  auto env = entry.make();
+  auto policy = make_policy(options.policy, entry);
+  std::optional<TraceCsv> trace;
+  if (!options.trace.empty()) {
+    trace.emplace(options.trace, env->spec().observation_space.size(),
+                  env->spec().action_space.size());
+  }
+
+  std::vector<Episode> episodes;
+  for (int k = 0; k < options.episodes; ++k) {
+    StepObserver observer;
+    if (trace) {
+      observer = [&trace, k](int t, std::span<const float> obs, std::span<const float> action,
+                             const StepResult& result) { trace->write(k, t, obs, action, result); };
+    }
+    episodes.push_back(run_episode(*env, *policy, options.seed + k, observer));
+  }
+  if (trace) trace->commit();
+  options.json ? print_json(options, episodes) : print_text(options, episodes);
+}
+
+}  // namespace
+
+void add_rollout_command(CLI::App& app) {
+  auto options = std::make_shared<RolloutOptions>();
+  auto* cmd = app.add_subcommand("rollout", "Run a policy for some episodes and summarise them");
+  cmd->add_option("--env", options->env, "Environment id (see `aerl envs`)")->required();
+  cmd->add_option("--seed", options->seed, "Seed of the first episode; episode k uses seed+k")
+      ->capture_default_str();
+  cmd->add_option("--episodes", options->episodes, "Number of episodes")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--policy", options->policy, "zero, random or heuristic")->capture_default_str();
+  cmd->add_option("--trace", options->trace,
+                  "Write one CSV row per step: episode,t,obs_*,action_*,reward,terminated,truncated");
+  cmd->add_flag("--json", options->json, "Print exactly one JSON object instead of the table");
+  cmd->callback([options] { run(*options); });
+}
+
+}  // namespace aerl::cli

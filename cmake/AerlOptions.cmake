@@ -1,0 +1,21 @@
+# Build type, optimisation and the sanitizer and CPU-tuning switches of the suite.
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# Release means -O3 everywhere; RelWithDebInfo keeps asserts on (internal invariants).
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
+
+option(AERL_NATIVE "Tune for this machine's CPU (-march=native); results then differ across machines" OFF)
+option(AERL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Designated initializers leave defaulted fields out on purpose.
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+if(AERL_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(AERL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()

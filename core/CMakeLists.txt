@@ -1,0 +1,10 @@
+# aerl_core: engine- and algorithm-agnostic machinery.
+add_library(aerl_core
+  env.cc
+  policy.cc
+  rng.cc
+  rollout.cc
+  spaces.cc
+)
+target_include_directories(aerl_core PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(aerl_core PUBLIC Eigen3::Eigen)

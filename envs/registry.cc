@@ -1,0 +1,57 @@
+#include "envs/registry.h"
+
+#include <array>
+#include <stdexcept>
+
+#include "envs/classic/mountain_car_continuous.h"
+#include "envs/classic/pendulum.h"
+
+namespace aerl {
+namespace {
+
+template <class E>
+std::unique_ptr<Env> make() {
+  return std::make_unique<E>();
+}
+
+const std::array kEntries = {
+    EnvEntry{"Pendulum-v1", &Pendulum::make_spec, &make<Pendulum>},
+    EnvEntry{"MountainCarContinuous-v0", &MountainCarContinuous::make_spec,
+             &make<MountainCarContinuous>},
+};
+
+std::string known_ids() {
+  std::string ids;
+  for (const auto& entry : kEntries) ids += (ids.empty() ? "" : ", ") + entry.id;
+  return ids;
+}
+
+}  // namespace
+
+std::span<const EnvEntry> env_entries() { return kEntries; }
+
+const EnvEntry& find_env(std::string_view id) {
+  for (const auto& entry : kEntries) {
+    if (entry.id == id) return entry;
+  }
+  throw std::invalid_argument("unknown environment id '" + std::string(id) +
+                              "'; known ids: " + known_ids());
+}
+
+std::unique_ptr<Env> make_env(std::string_view id) { return find_env(id).make(); }
+
+std::unique_ptr<Policy> make_heuristic(std::string_view id) {
+  const EnvEntry& entry = find_env(id);
+  if (entry.heuristic == nullptr) {
+    std::string with;
+    for (const auto& e : kEntries) {
+      if (e.heuristic != nullptr) with += (with.empty() ? "" : ", ") + e.id;
+    }
+    throw std::invalid_argument("environment '" + entry.id + "' has no heuristic controller" +
+                                (with.empty() ? std::string(" (no environment has one yet)")
+                                              : "; envs with one: " + with));
+  }
+  return entry.heuristic();
+}
+
+}  // namespace aerl

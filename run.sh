@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# The AERL suite's wrapper: installs the Debian packages that are missing (only those),
+# configures and builds incrementally, then runs what was asked.
+#
+#   ./run.sh main        the main job (for now: `aerl envs` and a random-policy rollout per env)
+#   ./run.sh test        build and run the test suite (all tests but the `learning` label)
+#   ./run.sh bench       build and run the benchmarks; JSON under bench/results/<machine>/
+#   ./run.sh build       configure and build only
+# Environment: AERL_BUILD_DIR (default build/), AERL_SANITIZE=1 (ASan+UBSan build in build-asan/),
+#              AERL_NATIVE=1 (-march=native), AERL_JOBS (default: number of cores).
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+packages=(build-essential cmake ninja-build libeigen3-dev libbullet-dev libbox2d-dev
+          libtinyxml2-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev libgtest-dev)
+
+usage() {
+  sed -n '2,11p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+}
+
+install_missing() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "run.sh: installing missing Debian packages: ${missing[*]}" >&2
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "run.sh: not root; install them with: sudo apt-get install ${missing[*]}" >&2
+    exit 2
+  fi
+  DEBIAN_FRONTEND=noninteractive apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build() {
+  install_missing
+  local flags=()
+  if [ "${AERL_SANITIZE:-0}" = 1 ]; then
+    build_dir=${AERL_BUILD_DIR:-$root/build-asan}
+    flags+=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DAERL_SANITIZE=ON)
+  else
+    build_dir=${AERL_BUILD_DIR:-$root/build}
+    flags+=(-DCMAKE_BUILD_TYPE=Release -DAERL_SANITIZE=OFF)
+  fi
+  [ "${AERL_NATIVE:-0}" = 1 ] && flags+=(-DAERL_NATIVE=ON) || flags+=(-DAERL_NATIVE=OFF)
+  if [ ! -f "$build_dir/CMakeCache.txt" ]; then
+    cmake -S "$root" -B "$build_dir" -G Ninja "${flags[@]}" >/dev/null
+  else
+    cmake "$build_dir" "${flags[@]}" >/dev/null
+  fi
+  cmake --build "$build_dir" -j "${AERL_JOBS:-$(nproc)}"
+}
+
+machine_name() {
+  local cpu
+  cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | tr -cs 'A-Za-z0-9' '-' | sed 's/^-//;s/-$//')
+  echo "$(uname -m)-${cpu:-unknown}-$(nproc)c"
+}
+
+cmd=${1:-}
+[ $# -gt 0 ] && shift
+case "$cmd" in
+  main)
+    build
+    "$build_dir/bench/aerl" envs
+    for id in $("$build_dir/bench/aerl" envs --ids); do
+      echo
+      "$build_dir/bench/aerl" rollout --env "$id" --seed 0 --episodes 3 --policy random "$@"
+    done
+    ;;
+  test)
+    build
+    ctest --test-dir "$build_dir" --output-on-failure -j "${AERL_JOBS:-$(nproc)}" -LE learning "$@"
+    ;;
+  bench)
+    build
+    out="$root/bench/results/$(machine_name)"
+    mkdir -p "$out"
+    for b in "$build_dir"/bench/bench_*; do
+      name=$(basename "$b")
+      echo "== $name (JSON: ${out#"$root"/}/$name.json)"
+      "$b" --benchmark_out="$out/$name.json" --benchmark_out_format=json "$@"
+    done
+    ;;
+  build) build ;;
+  -h|--help|help) usage ;;
+  *) usage >&2; exit 2 ;;
+esac

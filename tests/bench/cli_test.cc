@@ -1,0 +1,174 @@
+// The `aerl` program as a user runs it: exit codes, one-line errors, JSON and the trace file.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("aerl_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Result run(const std::string& args) {
+    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
+    const std::string command = std::string(AERL_BINARY) + " " + args + " >" + out.string() +
+                                " 2>" + err.string() + " </dev/null";
+    const int status = std::system(command.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  }
+
+  void expect_usage_error(const std::string& args, const std::string& needle) {
+    const Result r = run(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << args << "\n" << r.out;
+    ASSERT_FALSE(r.err.empty()) << args;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << args << "\n" << r.err;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(CliTest, HelpOnEveryCommand) {
+  for (const std::string args : {"--help", "envs --help", "rollout --help"}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.code, 0) << args;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << args << "\n" << r.out;
+  }
+  EXPECT_NE(run("rollout --help").out.find("--trace"), std::string::npos);
+}
+
+TEST_F(CliTest, BadUsageAndInputExitWithTwoAndOneLine) {
+  expect_usage_error("", "subcommand");
+  expect_usage_error("fly", "fly");
+  expect_usage_error("envs --bogus", "--bogus");
+  expect_usage_error("rollout", "--env");
+  expect_usage_error("rollout --env Nope-v9", "known ids: Pendulum-v1");
+  expect_usage_error("rollout --env Pendulum-v1 --episodes 0", "--episodes");
+  expect_usage_error("rollout --env Pendulum-v1 --episodes many", "--episodes");
+  expect_usage_error("rollout --env Pendulum-v1 --policy clever", "expected zero, random or heuristic");
+  expect_usage_error("rollout --env Pendulum-v1 --policy heuristic", "no heuristic");
+  expect_usage_error("rollout --env Pendulum-v1 --trace /nonexistent/dir/t.csv", "/nonexistent/dir");
+}
+
+TEST_F(CliTest, EnvsJsonListsEveryEnvironment) {
+  const Result r = run("envs --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto envs = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(envs.is_array());
+  bool pendulum = false;
+  for (const auto& env : envs) {
+    for (const char* key : {"id", "engine", "observation_size", "action_size", "max_episode_steps",
+                            "reward_threshold"}) {
+      EXPECT_TRUE(env.contains(key)) << key;
+    }
+    if (env["id"] == "Pendulum-v1") {
+      pendulum = true;
+      EXPECT_EQ(env["observation_size"], 3);
+      EXPECT_EQ(env["action_size"], 1);
+      EXPECT_EQ(env["max_episode_steps"], 200);
+      EXPECT_TRUE(env["reward_threshold"].is_null());
+      EXPECT_EQ(env["engine"], "classic");
+    }
+  }
+  EXPECT_TRUE(pendulum);
+  const Result table = run("envs");
+  EXPECT_EQ(table.code, 0);
+  EXPECT_NE(table.out.find("MountainCarContinuous-v0"), std::string::npos);
+}
+
+TEST_F(CliTest, RolloutJsonIsOneObjectWithEveryEpisode) {
+  const Result r = run("rollout --env MountainCarContinuous-v0 --seed 2 --episodes 3 --policy zero --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["env"], "MountainCarContinuous-v0");
+  ASSERT_EQ(j["episodes"].size(), 3u);
+  for (const auto& e : j["episodes"]) {
+    EXPECT_EQ(e["return"], 0.0);
+    EXPECT_EQ(e["length"], 999);
+    EXPECT_EQ(e["terminated"], false);
+    EXPECT_EQ(e["truncated"], true);
+  }
+  EXPECT_EQ(j["mean_return"], 0.0);
+  EXPECT_EQ(j["std_return"], 0.0);
+}
+
+TEST_F(CliTest, SameSeedSameOutput) {
+  const std::string args = "rollout --env Pendulum-v1 --seed 7 --episodes 2 --policy random --json";
+  EXPECT_EQ(run(args).out, run(args).out);
+  EXPECT_NE(run(args).out, run("rollout --env Pendulum-v1 --seed 8 --episodes 2 --json").out);
+}
+
+// Splits one CSV line into numbers.
+std::vector<double> parse_row(const std::string& line) {
+  std::vector<double> values;
+  std::stringstream s(line);
+  std::string cell;
+  while (std::getline(s, cell, ',')) values.push_back(std::stod(cell));
+  return values;
+}
+
+TEST_F(CliTest, PendulumTraceIsReproducedByTheReferenceEquations) {
+  const fs::path trace = dir_ / "t.csv";
+  const Result r = run("rollout --env Pendulum-v1 --seed 3 --episodes 2 --policy random --trace " +
+                       trace.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(trace.string() + ".partial"));
+  std::ifstream in(trace);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "episode,t,obs_0,obs_1,obs_2,action_0,reward,terminated,truncated");
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) rows.push_back(parse_row(line));
+  ASSERT_EQ(rows.size(), 400u);
+
+  // Row: episode, t, cos θ, sin θ, θ̇, u, reward, terminated, truncated (obs before the action).
+  double worst = 0.0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& row = rows[i];
+    EXPECT_EQ(row[0], static_cast<double>(i / 200));
+    EXPECT_EQ(row[1], static_cast<double>(i % 200));
+    EXPECT_EQ(row[8], i % 200 == 199 ? 1.0 : 0.0);
+    EXPECT_EQ(row[7], 0.0);
+    const double th = std::atan2(row[3], row[2]), thdot = row[4];
+    const double u = std::clamp(row[5], -2.0, 2.0);
+    const double reward = -(th * th + 0.1 * thdot * thdot + 0.001 * u * u);
+    worst = std::max(worst, std::abs(reward - row[6]));
+    if (i % 200 == 199) continue;
+    const double v = std::clamp(thdot + (15.0 * std::sin(th) + 3.0 * u) * 0.05, -8.0, 8.0);
+    const auto& next = rows[i + 1];
+    worst = std::max({worst, std::abs(std::cos(th + v * 0.05) - next[2]),
+                      std::abs(std::sin(th + v * 0.05) - next[3]), std::abs(v - next[4])});
+  }
+  EXPECT_LT(worst, 1e-5);
+}
+
+}  // namespace
