@@ -9,5 +9,10 @@ add_executable(aerl
 )
 target_link_libraries(aerl PRIVATE aerl_envs aerl_algos CLI11::CLI11 nlohmann_json::nlohmann_json)
 
-add_executable(bench_envs bench_envs.cc ratio_reporter.cc)
+add_executable(bench_envs
+  bench_envs.cc
+  classic_benchmarks.cc
+  env_benchmarks.cc
+  ratio_reporter.cc
+)
 target_link_libraries(bench_envs PRIVATE aerl_envs benchmark::benchmark)

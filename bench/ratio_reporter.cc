@@ -22,13 +22,14 @@ void RatioReporter::ReportRuns(const std::vector<Run>& runs) {
 void RatioReporter::Finalize() {
   ConsoleReporter::Finalize();
   if (ratios_.empty()) return;
-  std::printf("\n%-44s %14s %14s %8s\n", "ratio (same run)", "items/s", "baseline/s", "ratio");
+  std::printf("\n%-44s %14s %14s %10s\n", "cost per item vs baseline (same run)", "items/s",
+              "baseline/s", "cost");
   for (const Ratio& r : ratios_) {
     const auto num = rates_.find(r.numerator);
     const auto den = rates_.find(r.denominator);
     if (num == rates_.end() || den == rates_.end()) continue;  // filtered out of this run
-    std::printf("%-44s %14.4g %14.4g %8.3f\n", r.label.c_str(), num->second, den->second,
-                num->second / den->second);
+    std::printf("%-44s %14.4g %14.4g %9.3fx\n", r.label.c_str(), num->second, den->second,
+                den->second / num->second);
   }
 }
 

@@ -9,11 +9,12 @@
 
 namespace aerl::bench {
 
-/// Prints Google Benchmark's usual console table, then one line per declared ratio:
-/// rate(numerator) / rate(denominator), both measured in this run (items_per_second).
+/// Prints Google Benchmark's usual console table, then one line per declared ratio: the cost
+/// of one item of `numerator` in items of `denominator`, i.e. rate(denominator) /
+/// rate(numerator), both measured in this run (items_per_second).
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
-  /// Declares a ratio between the benchmarks named `numerator` and `denominator`.
+  /// Declares the ratio of the benchmark `numerator` to its baseline `denominator`.
   void add_ratio(std::string label, std::string numerator, std::string denominator);
 
   void ReportRuns(const std::vector<Run>& runs) override;

@@ -1,0 +1,32 @@
+#pragma once
+/// @file Shared pieces of `bench_envs`: the random-action env loop, and one registration
+/// function per engine, each in its own file.
+
+#include <benchmark/benchmark.h>
+
+#include <span>
+#include <vector>
+
+#include "bench/ratio_reporter.h"
+#include "core/spaces.h"
+#include "envs/registry.h"
+
+namespace aerl::bench {
+
+/// Actions drawn before timing and cycled, so that a loop times the environment alone.
+inline constexpr std::size_t kActionBank = 4096;
+
+/// kActionBank actions drawn uniformly in `box` (fixed seed), one after another.
+std::vector<float> random_actions(const Box& box);
+
+/// Steps `entry`'s env with the banked random actions, resetting at each episode's end;
+/// reports steps/s (items) and the episodes run.
+void env_random_actions(benchmark::State& state, const EnvEntry* entry);
+
+/// Registers `BM_Env/<id>/random` for every registered env.
+void register_env_benchmarks();
+
+/// Pendulum and MountainCar: their bare equations as baselines, with ratios.
+void register_classic_benchmarks(RatioReporter& reporter);
+
+}  // namespace aerl::bench
