@@ -9,8 +9,9 @@
 
 namespace aerl::cli {
 
-/// The policy `name` for `entry`: "zero", "random" or "heuristic" (the env's reference
-/// controller). Throws std::invalid_argument naming the accepted values otherwise.
+/// The policy `name` for `entry`: "zero", "random", "heuristic" (the env's reference
+/// controller) or the path of an Mlp checkpoint. Throws std::invalid_argument naming the
+/// accepted values for anything else, std::runtime_error for a bad checkpoint file.
 std::unique_ptr<Policy> make_policy(std::string_view name, const EnvEntry& entry);
 
 }  // namespace aerl::cli

@@ -98,7 +98,7 @@ void add_rollout_command(CLI::App& app) {
   cmd->add_option("--episodes", options->episodes, "Number of episodes")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--policy", options->policy, "zero, random or heuristic")->capture_default_str();
+  cmd->add_option("--policy", options->policy, "zero, random, heuristic or the path of a policy checkpoint")->capture_default_str();
   cmd->add_option("--trace", options->trace,
                   "Write one CSV row per step: episode,t,obs_*,action_*,reward,terminated,truncated");
   cmd->add_flag("--json", options->json, "Print exactly one JSON object instead of the table");

@@ -1,6 +1,10 @@
 # aerl_core: engine- and algorithm-agnostic machinery.
 add_library(aerl_core
+  adam.cc
+  checkpoint.cc
   env.cc
+  mlp.cc
+  mlp_policy.cc
   policy.cc
   rng.cc
   rollout.cc

@@ -10,9 +10,11 @@ function(aerl_add_test name)
 endfunction()
 
 aerl_add_test(core_test
-  SOURCES core/env_test.cc core/policy_test.cc core/rng_test.cc core/rollout_test.cc
-          core/spaces_test.cc
+  SOURCES core/adam_test.cc core/checkpoint_test.cc core/env_test.cc core/mlp_policy_test.cc
+          core/policy_test.cc core/rng_test.cc core/rollout_test.cc core/spaces_test.cc
   LIBS aerl_core)
+# Apart, because it replaces the global operator new to count allocations.
+aerl_add_test(mlp_test SOURCES core/mlp_test.cc LIBS aerl_core)
 aerl_add_test(envs_test
   SOURCES envs/classic/mountain_car_continuous_test.cc envs/classic/pendulum_test.cc
           envs/registry_test.cc

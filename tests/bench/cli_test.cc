@@ -74,7 +74,7 @@ TEST_F(CliTest, BadUsageAndInputExitWithTwoAndOneLine) {
   expect_usage_error("rollout --env Nope-v9", "known ids: Pendulum-v1");
   expect_usage_error("rollout --env Pendulum-v1 --episodes 0", "--episodes");
   expect_usage_error("rollout --env Pendulum-v1 --episodes many", "--episodes");
-  expect_usage_error("rollout --env Pendulum-v1 --policy clever", "expected zero, random or heuristic");
+  expect_usage_error("rollout --env Pendulum-v1 --policy clever", "expected zero, random, heuristic or a checkpoint file");
   expect_usage_error("rollout --env Pendulum-v1 --policy heuristic", "no heuristic");
   expect_usage_error("rollout --env Pendulum-v1 --trace /nonexistent/dir/t.csv", "/nonexistent/dir");
 }

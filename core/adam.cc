@@ -1,0 +1,57 @@
+#include "core/adam.h"
+
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace aerl {
+
+void AdamConfig::validate() const {
+  auto check = [](bool ok, const char* field, float value, const char* expected) {
+    if (!ok) {
+      throw std::invalid_argument(std::string("adam.") + field + " is " + std::to_string(value) +
+                                  ", expected " + expected);
+    }
+  };
+  check(learning_rate > 0.0f && std::isfinite(learning_rate), "learning_rate", learning_rate, "> 0");
+  check(beta1 >= 0.0f && beta1 < 1.0f, "beta1", beta1, "in [0, 1)");
+  check(beta2 >= 0.0f && beta2 < 1.0f, "beta2", beta2, "in [0, 1)");
+  check(epsilon > 0.0f, "epsilon", epsilon, "> 0");
+  check(max_grad_norm >= 0.0f, "max_grad_norm", max_grad_norm, ">= 0 (0 = no clipping)");
+}
+
+Adam::Adam(std::size_t parameter_count, AdamConfig config)
+    : config_(config), m_(parameter_count, 0.0f), v_(parameter_count, 0.0f) {
+  config_.validate();
+}
+
+float clip_grad_norm(std::span<float> grads, float max_norm) {
+  double sq = 0.0;
+  for (float g : grads) sq += static_cast<double>(g) * g;
+  const float norm = static_cast<float>(std::sqrt(sq));
+  if (max_norm > 0.0f && norm > max_norm) {
+    const float scale = max_norm / (norm + 1e-6f);
+    for (float& g : grads) g *= scale;
+  }
+  return norm;
+}
+
+float Adam::step(std::span<float> params, std::span<float> grads) {
+  assert(params.size() == m_.size() && grads.size() == m_.size());
+  const float norm = clip_grad_norm(grads, config_.max_grad_norm);
+  ++t_;
+  const float b1 = config_.beta1, b2 = config_.beta2;
+  const float correction1 = 1.0f - static_cast<float>(std::pow(b1, t_));
+  const float correction2 = 1.0f - static_cast<float>(std::pow(b2, t_));
+  const float step_size = config_.learning_rate / correction1;
+  const float root_correction2 = std::sqrt(correction2);
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    m_[i] = b1 * m_[i] + (1.0f - b1) * grads[i];
+    v_[i] = b2 * v_[i] + (1.0f - b2) * grads[i] * grads[i];
+    params[i] -= step_size * m_[i] / (std::sqrt(v_[i]) / root_correction2 + config_.epsilon);
+  }
+  return norm;
+}
+
+}  // namespace aerl

@@ -1,0 +1,172 @@
+#include "core/checkpoint.h"
+
+#include <unistd.h>
+
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace aerl {
+namespace {
+
+static_assert(std::endian::native == std::endian::little, "checkpoints are little-endian");
+
+constexpr char kMagic[8] = {'A', 'E', 'R', 'L', 'M', 'L', 'P', '\0'};
+constexpr std::uint32_t kVersion = 1;
+// Larger widths or depths are taken as a corrupted header, not a network.
+constexpr std::uint32_t kMaxSizes = 64;
+constexpr std::uint32_t kMaxWidth = 1 << 20;
+
+std::uint64_t fnv1a(const unsigned char* data, std::size_t n, std::uint64_t hash = 0xcbf29ce484222325ULL) {
+  for (std::size_t i = 0; i < n; ++i) {
+    hash ^= data[i];
+    hash *= 0x100000001b3ULL;
+  }
+  return hash;
+}
+
+template <class T>
+void put(std::vector<unsigned char>& out, T value) {
+  const auto* p = reinterpret_cast<const unsigned char*>(&value);
+  out.insert(out.end(), p, p + sizeof(T));
+}
+
+// Reads fixed-size fields from a byte buffer, failing with the file's name when it runs out.
+class Reader {
+ public:
+  Reader(const std::vector<unsigned char>& bytes, const std::string& name) : bytes_(bytes), name_(name) {}
+  template <class T>
+  T get(const char* field) {
+    if (pos_ + sizeof(T) > bytes_.size()) {
+      throw std::runtime_error("checkpoint '" + name_ + "' is truncated: it ends inside the " + field +
+                               " field (" + std::to_string(bytes_.size()) + " bytes)");
+    }
+    T value;
+    std::memcpy(&value, bytes_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return value;
+  }
+  [[nodiscard]] std::size_t position() const { return pos_; }
+
+ private:
+  const std::vector<unsigned char>& bytes_;
+  const std::string& name_;
+  std::size_t pos_ = 0;
+};
+
+std::vector<unsigned char> header_bytes(const Mlp& net) {
+  std::vector<unsigned char> out(kMagic, kMagic + sizeof kMagic);
+  const MlpSpec& spec = net.spec();
+  put<std::uint32_t>(out, kVersion);
+  put<std::uint32_t>(out, static_cast<std::uint32_t>(spec.sizes.size()));
+  for (int s : spec.sizes) put<std::uint32_t>(out, static_cast<std::uint32_t>(s));
+  put<std::uint8_t>(out, static_cast<std::uint8_t>(spec.hidden));
+  put<std::uint8_t>(out, static_cast<std::uint8_t>(spec.output));
+  put<std::uint8_t>(out, spec.layer_norm ? 1 : 0);
+  put<std::uint8_t>(out, 0);
+  put<std::uint64_t>(out, net.parameter_count());
+  return out;
+}
+
+}  // namespace
+
+void save_checkpoint(const std::filesystem::path& path, const Mlp& net) {
+  std::vector<unsigned char> bytes = header_bytes(net);
+  const auto params = net.parameters();
+  const auto* p = reinterpret_cast<const unsigned char*>(params.data());
+  const std::size_t param_bytes = params.size() * sizeof(float);
+  put<std::uint64_t>(bytes, fnv1a(p, param_bytes, fnv1a(bytes.data(), bytes.size())));
+  bytes.insert(bytes.end(), p, p + param_bytes);
+
+  std::filesystem::path temporary = path;
+  temporary += ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      throw std::runtime_error("cannot write checkpoint '" + path.string() + "'");
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::filesystem::remove(temporary, error);
+    throw std::runtime_error("cannot write checkpoint '" + path.string() + "': rename failed");
+  }
+}
+
+Mlp load_checkpoint(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open checkpoint '" + name + "'");
+  const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+
+  Reader r(bytes, name);
+  char magic[8];
+  for (char& c : magic) c = static_cast<char>(r.get<std::uint8_t>("magic"));
+  if (std::memcmp(magic, kMagic, sizeof kMagic) != 0) {
+    throw std::runtime_error("'" + name + "' is not an AERL checkpoint (bad magic)");
+  }
+  const auto version = r.get<std::uint32_t>("version");
+  if (version != kVersion) {
+    throw std::runtime_error("checkpoint '" + name + "' has version " + std::to_string(version) +
+                             ", this build reads version " + std::to_string(kVersion));
+  }
+  const auto n = r.get<std::uint32_t>("layer count");
+  if (n < 2 || n > kMaxSizes) {
+    throw std::runtime_error("checkpoint '" + name + "' has " + std::to_string(n) +
+                             " layer widths, expected 2 to " + std::to_string(kMaxSizes));
+  }
+  MlpSpec spec;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const auto width = r.get<std::uint32_t>("layer width");
+    if (width < 1 || width > kMaxWidth) {
+      throw std::runtime_error("checkpoint '" + name + "' has layer width " + std::to_string(width) +
+                               " at position " + std::to_string(i) + ", expected 1 to " +
+                               std::to_string(kMaxWidth));
+    }
+    spec.sizes.push_back(static_cast<int>(width));
+  }
+  const auto hidden = r.get<std::uint8_t>("hidden activation");
+  const auto output = r.get<std::uint8_t>("output activation");
+  const auto norm = r.get<std::uint8_t>("layer norm");
+  const auto reserved = r.get<std::uint8_t>("reserved");
+  if (hidden > 3 || output > 1 || norm > 1 || reserved != 0) {
+    throw std::runtime_error("checkpoint '" + name + "' has an invalid activation or layer-norm byte");
+  }
+  spec.hidden = static_cast<Activation>(hidden);
+  spec.output = static_cast<OutputActivation>(output);
+  spec.layer_norm = norm == 1;
+  Mlp net(spec);
+
+  const auto count = r.get<std::uint64_t>("parameter count");
+  if (count != net.parameter_count()) {
+    throw std::runtime_error("checkpoint '" + name + "' declares " + std::to_string(count) +
+                             " parameters, its layer shape has " + std::to_string(net.parameter_count()));
+  }
+  const std::size_t header_end = r.position();
+  const auto checksum = r.get<std::uint64_t>("checksum");
+  const std::size_t param_bytes = count * sizeof(float);
+  const std::size_t expected = r.position() + param_bytes;
+  if (bytes.size() != expected) {
+    throw std::runtime_error("checkpoint '" + name + "' is " + std::to_string(bytes.size()) +
+                             " bytes, expected " + std::to_string(expected) +
+                             (bytes.size() < expected ? " (truncated)" : " (trailing data)"));
+  }
+  const unsigned char* p = bytes.data() + r.position();
+  if (fnv1a(p, param_bytes, fnv1a(bytes.data(), header_end)) != checksum) {
+    throw std::runtime_error("checkpoint '" + name + "' is corrupted (checksum mismatch)");
+  }
+  std::memcpy(net.parameters().data(), p, param_bytes);
+  return net;
+}
+
+}  // namespace aerl

@@ -1,0 +1,273 @@
+#include "core/mlp.h"
+
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+
+namespace aerl {
+namespace {
+
+constexpr float kLayerNormEps = 1e-5f;  // PyTorch's LayerNorm default.
+constexpr float kLeakySlope = 0.01f;    // PyTorch's LeakyReLU default.
+
+// a = f(y) in place over n values.
+void activate(Activation a, float* y, std::size_t n) {
+  switch (a) {
+    case Activation::relu:
+      for (std::size_t i = 0; i < n; ++i) y[i] = y[i] > 0.0f ? y[i] : 0.0f;
+      break;
+    case Activation::tanh:
+      for (std::size_t i = 0; i < n; ++i) y[i] = std::tanh(y[i]);
+      break;
+    case Activation::elu:
+      for (std::size_t i = 0; i < n; ++i) y[i] = y[i] > 0.0f ? y[i] : std::expm1(y[i]);
+      break;
+    case Activation::leaky_relu:
+      for (std::size_t i = 0; i < n; ++i) y[i] = y[i] > 0.0f ? y[i] : kLeakySlope * y[i];
+      break;
+  }
+}
+
+// d ← d ⊙ f'(y), with f' written in terms of the activation a = f(y).
+void multiply_derivative(Activation f, const float* a, float* d, std::size_t n) {
+  switch (f) {
+    case Activation::relu:
+      for (std::size_t i = 0; i < n; ++i) d[i] = a[i] > 0.0f ? d[i] : 0.0f;
+      break;
+    case Activation::tanh:
+      for (std::size_t i = 0; i < n; ++i) d[i] *= 1.0f - a[i] * a[i];
+      break;
+    case Activation::elu:
+      for (std::size_t i = 0; i < n; ++i) d[i] *= a[i] > 0.0f ? 1.0f : a[i] + 1.0f;
+      break;
+    case Activation::leaky_relu:
+      for (std::size_t i = 0; i < n; ++i) d[i] *= a[i] > 0.0f ? 1.0f : kLeakySlope;
+      break;
+  }
+}
+
+}  // namespace
+
+const char* to_string(Activation a) {
+  switch (a) {
+    case Activation::relu: return "relu";
+    case Activation::tanh: return "tanh";
+    case Activation::elu: return "elu";
+    case Activation::leaky_relu: return "leaky_relu";
+  }
+  return "unknown";
+}
+
+const char* to_string(OutputActivation a) { return a == OutputActivation::tanh ? "tanh" : "linear"; }
+
+Activation parse_activation(const std::string& name) {
+  for (Activation a : {Activation::relu, Activation::tanh, Activation::elu, Activation::leaky_relu}) {
+    if (name == to_string(a)) return a;
+  }
+  throw std::invalid_argument("unknown activation '" + name +
+                              "'; expected relu, tanh, elu or leaky_relu");
+}
+
+OutputActivation parse_output_activation(const std::string& name) {
+  if (name == "linear") return OutputActivation::linear;
+  if (name == "tanh") return OutputActivation::tanh;
+  throw std::invalid_argument("unknown output activation '" + name + "'; expected linear or tanh");
+}
+
+void MlpSpec::validate() const {
+  if (sizes.size() < 2) {
+    throw std::invalid_argument("MlpSpec.sizes needs an input and an output width, got " +
+                                std::to_string(sizes.size()) + " sizes");
+  }
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    if (sizes[i] < 1) {
+      throw std::invalid_argument("MlpSpec.sizes[" + std::to_string(i) + "] is " +
+                                  std::to_string(sizes[i]) + ", expected ≥ 1");
+    }
+  }
+}
+
+Mlp::Mlp(MlpSpec spec) : spec_(std::move(spec)) {
+  spec_.validate();
+  std::size_t n = 0;
+  for (int l = 0; l < layer_count(); ++l) {
+    const std::size_t in = spec_.sizes[l], out = spec_.sizes[l + 1];
+    Offsets o{};
+    o.weight = n;
+    o.bias = n += in * out;
+    o.gain = n += out;
+    if (normed(l)) n += out;
+    o.shift = n;
+    if (normed(l)) n += out;
+    offsets_.push_back(o);
+  }
+  params_.assign(n, 0.0f);
+  act_.resize(layer_count() + 1);
+  normalized_.resize(layer_count());
+  inv_std_.resize(layer_count());
+  delta_.resize(layer_count());
+  reserve(1);
+}
+
+void Mlp::init(Rng& rng, float final_layer_scale) {
+  for (int l = 0; l < layer_count(); ++l) {
+    LayerView v = layer(l);
+    const double bound = 1.0 / std::sqrt(static_cast<double>(spec_.sizes[l]));
+    const float scale = l + 1 == layer_count() ? final_layer_scale : 1.0f;
+    for (float& w : v.weight.reshaped()) w = scale * static_cast<float>(rng.uniform(-bound, bound));
+    for (float& b : v.bias) b = scale * static_cast<float>(rng.uniform(-bound, bound));
+    v.gain.setOnes();
+    v.shift.setZero();
+  }
+}
+
+Mlp::LayerView Mlp::layer(int l, std::span<float> buffer) const {
+  assert(buffer.size() == params_.size());
+  const int in = spec_.sizes[l], out = spec_.sizes[l + 1];
+  const Offsets& o = offsets_[l];
+  const int norm = normed(l) ? out : 0;
+  return LayerView{MatrixMap(buffer.data() + o.weight, out, in),
+                   Eigen::Map<Eigen::VectorXf>(buffer.data() + o.bias, out),
+                   Eigen::Map<Eigen::VectorXf>(buffer.data() + o.gain, norm),
+                   Eigen::Map<Eigen::VectorXf>(buffer.data() + o.shift, norm)};
+}
+
+void Mlp::reserve(int batch) {
+  if (batch <= capacity_) return;
+  capacity_ = batch;
+  act_[0].resize(static_cast<std::size_t>(spec_.sizes[0]) * batch);
+  for (int l = 0; l < layer_count(); ++l) {
+    const std::size_t out = static_cast<std::size_t>(spec_.sizes[l + 1]) * batch;
+    act_[l + 1].resize(out);
+    delta_[l].resize(out);
+    if (normed(l)) {
+      normalized_[l].resize(out);
+      inv_std_[l].resize(batch);
+    }
+  }
+}
+
+ConstMatrixMap Mlp::forward(const ConstMatrixMap& input) {
+  if (input.rows() != input_size()) {
+    throw std::invalid_argument("Mlp::forward: input has " + std::to_string(input.rows()) +
+                                " rows, expected " + std::to_string(input_size()));
+  }
+  const int batch = static_cast<int>(input.cols());
+  reserve(batch);
+  batch_ = batch;
+  MatrixMap(act_[0].data(), input_size(), batch) = input;
+
+  for (int l = 0; l < layer_count(); ++l) {
+    const int out = spec_.sizes[l + 1];
+    auto v = layer(l, params_);
+    const ConstMatrixMap x(act_[l].data(), spec_.sizes[l], batch);
+    MatrixMap y(act_[l + 1].data(), out, batch);
+    y.noalias() = v.weight * x;
+    y.colwise() += v.bias;
+    if (normed(l)) {
+      // Layer norm per sample (column): n = (y − mean)/√(var + ε); y ← gain ⊙ n + shift.
+      MatrixMap n(normalized_[l].data(), out, batch);
+      for (int c = 0; c < batch; ++c) {
+        const float mean = y.col(c).mean();
+        const float var = (y.col(c).array() - mean).square().mean();
+        const float inv = 1.0f / std::sqrt(var + kLayerNormEps);
+        inv_std_[l][c] = inv;
+        n.col(c) = (y.col(c).array() - mean) * inv;
+        y.col(c) = n.col(c).cwiseProduct(v.gain) + v.shift;
+      }
+    }
+    const std::size_t count = static_cast<std::size_t>(out) * batch;
+    if (l + 1 < layer_count()) {
+      activate(spec_.hidden, y.data(), count);
+    } else if (spec_.output == OutputActivation::tanh) {
+      activate(Activation::tanh, y.data(), count);
+    }
+  }
+  return ConstMatrixMap(act_.back().data(), output_size(), batch);
+}
+
+void Mlp::forward(std::span<const float> input, std::span<float> output) {
+  if (output.size() != static_cast<std::size_t>(output_size())) {
+    throw std::invalid_argument("Mlp::forward: output has " + std::to_string(output.size()) +
+                                " elements, expected " + std::to_string(output_size()));
+  }
+  const ConstMatrixMap y = forward(ConstMatrixMap(input.data(), static_cast<Eigen::Index>(input.size()), 1));
+  std::copy(y.data(), y.data() + output.size(), output.begin());
+}
+
+void Mlp::backward(const ConstMatrixMap& grad_output, std::span<float> grads, MatrixMap* grad_input) {
+  const int batch = batch_;
+  assert(grad_output.rows() == output_size() && grad_output.cols() == batch);
+  assert(grads.empty() || grads.size() == params_.size());
+  const int last = layer_count() - 1;
+  MatrixMap(delta_[last].data(), output_size(), batch) = grad_output;
+
+  for (int l = last; l >= 0; --l) {
+    const int in = spec_.sizes[l], out = spec_.sizes[l + 1];
+    MatrixMap d(delta_[l].data(), out, batch);
+    const std::size_t count = static_cast<std::size_t>(out) * batch;
+    // Through the activation: dL/d(pre-activation).
+    if (l < last) {
+      multiply_derivative(spec_.hidden, act_[l + 1].data(), d.data(), count);
+    } else if (spec_.output == OutputActivation::tanh) {
+      multiply_derivative(Activation::tanh, act_[l + 1].data(), d.data(), count);
+    }
+    auto v = layer(l, params_);
+    if (normed(l)) {
+      // Through layer norm: gain and shift gradients, then dL/dy of the affine output.
+      const ConstMatrixMap n(normalized_[l].data(), out, batch);
+      if (!grads.empty()) {
+        auto g = layer(l, grads);
+        g.gain.noalias() = d.cwiseProduct(n).rowwise().sum();
+        g.shift.noalias() = d.rowwise().sum();
+      }
+      for (int c = 0; c < batch; ++c) {
+        d.col(c) = d.col(c).cwiseProduct(v.gain);
+        const float mean_d = d.col(c).mean();
+        const float mean_dn = d.col(c).dot(n.col(c)) / static_cast<float>(out);
+        d.col(c) = inv_std_[l][c] * (d.col(c).array() - mean_d - n.col(c).array() * mean_dn).matrix();
+      }
+    }
+    const ConstMatrixMap x(act_[l].data(), in, batch);
+    if (!grads.empty()) {
+      auto g = layer(l, grads);
+      g.weight.noalias() = d * x.transpose();
+      g.bias.noalias() = d.rowwise().sum();
+    }
+    if (l > 0) {
+      MatrixMap(delta_[l - 1].data(), in, batch).noalias() = v.weight.transpose() * d;
+    } else if (grad_input != nullptr) {
+      assert(grad_input->rows() == in && grad_input->cols() == batch);
+      grad_input->noalias() = v.weight.transpose() * d;
+    }
+  }
+}
+
+double Mlp::forward_flops(int batch) const {
+  double flops = 0.0;
+  for (int l = 0; l < layer_count(); ++l) flops += 2.0 * batch * spec_.sizes[l] * spec_.sizes[l + 1];
+  return flops;
+}
+
+double Mlp::backward_flops(int batch, bool grad_input) const {
+  // Every layer's weight gradient, every layer's input gradient but the first unless asked.
+  return 2.0 * forward_flops(batch) - (grad_input ? 0.0 : 2.0 * batch * spec_.sizes[0] * spec_.sizes[1]);
+}
+
+void soft_update(Mlp& target, const Mlp& source, float tau) {
+  if (!(target.spec() == source.spec())) {
+    throw std::invalid_argument("soft_update: networks have different shapes");
+  }
+  auto t = target.parameters();
+  const auto s = source.parameters();
+  for (std::size_t i = 0; i < t.size(); ++i) t[i] = tau * s[i] + (1.0f - tau) * t[i];
+}
+
+void hard_copy(Mlp& target, const Mlp& source) {
+  if (!(target.spec() == source.spec())) {
+    throw std::invalid_argument("hard_copy: networks have different shapes");
+  }
+  std::copy(source.parameters().begin(), source.parameters().end(), target.parameters().begin());
+}
+
+}  // namespace aerl

@@ -1,0 +1,130 @@
+#pragma once
+/// @file The multilayer perceptron every actor, critic and population member is made of:
+/// float32, batched, with backprop, all parameters in one contiguous buffer.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/rng.h"
+
+namespace aerl {
+
+/// Nonlinearity of the hidden layers.
+enum class Activation : std::uint8_t { relu = 0, tanh = 1, elu = 2, leaky_relu = 3 };
+/// Nonlinearity of the output layer.
+enum class OutputActivation : std::uint8_t { linear = 0, tanh = 1 };
+
+/// Name of an activation ("relu", ...), and its inverse; parse throws std::invalid_argument.
+const char* to_string(Activation a);
+/// Name of an output activation ("linear" or "tanh").
+const char* to_string(OutputActivation a);
+/// The activation named `name`; throws std::invalid_argument listing the accepted names.
+Activation parse_activation(const std::string& name);
+/// The output activation named `name`; throws std::invalid_argument listing the accepted names.
+OutputActivation parse_output_activation(const std::string& name);
+
+/// The shape of an Mlp.
+struct MlpSpec {
+  std::vector<int> sizes;                              ///< Input, hidden..., output widths.
+  Activation hidden = Activation::relu;                ///< Hidden-layer nonlinearity.
+  OutputActivation output = OutputActivation::linear;  ///< Output nonlinearity.
+  bool layer_norm = false;  ///< Layer norm between each hidden layer's affine map and activation.
+  /// Throws std::invalid_argument naming the field unless there are ≥ 2 sizes, all ≥ 1.
+  void validate() const;
+  /// Whether two specs describe the same parameter layout and function.
+  bool operator==(const MlpSpec&) const = default;
+};
+
+/// Column-major float matrix, one sample per column.
+using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic>;
+/// A read-only view of samples (features × batch) in caller memory.
+using ConstMatrixMap = Eigen::Map<const Matrix>;
+/// A writable view of samples (features × batch) in caller memory.
+using MatrixMap = Eigen::Map<Matrix>;
+
+/// A fully connected network y = f_L(W_L … f_1(W_1 x + b_1) …) acting on batches of columns.
+///
+/// Parameters live in one buffer, layer after layer: W (out × in, column-major), b (out), then
+/// for hidden layers with layer norm its gain and bias (out each). Mutation, copying, Adam, soft
+/// updates and checkpoints all act on that one span. Workspaces are kept between calls: after
+/// the first call at a batch size, forward() and backward() allocate nothing.
+class Mlp {
+ public:
+  /// A network of shape `spec` with zero parameters; call init() or set parameters().
+  explicit Mlp(MlpSpec spec);
+
+  /// PyTorch's default initialisation: W and b ~ U(-1/√fan_in, 1/√fan_in), layer-norm gain 1 and
+  /// bias 0; the output layer's W and b are then multiplied by `final_layer_scale` (ERL's 0.1).
+  void init(Rng& rng, float final_layer_scale = 1.0f);
+
+  /// The shape.
+  [[nodiscard]] const MlpSpec& spec() const { return spec_; }
+  /// Input width.
+  [[nodiscard]] int input_size() const { return spec_.sizes.front(); }
+  /// Output width.
+  [[nodiscard]] int output_size() const { return spec_.sizes.back(); }
+  /// Number of affine layers.
+  [[nodiscard]] int layer_count() const { return static_cast<int>(spec_.sizes.size()) - 1; }
+  /// Total number of parameters.
+  [[nodiscard]] std::size_t parameter_count() const { return params_.size(); }
+  /// All parameters, in the layout described above.
+  [[nodiscard]] std::span<float> parameters() { return params_; }
+  /// All parameters, read-only.
+  [[nodiscard]] std::span<const float> parameters() const { return params_; }
+
+  /// Views of layer `l`'s parameters inside a buffer of this network's layout.
+  struct LayerView {
+    MatrixMap weight;                  ///< out × in.
+    Eigen::Map<Eigen::VectorXf> bias;  ///< out.
+    Eigen::Map<Eigen::VectorXf> gain;  ///< out, layer norm only (size 0 otherwise).
+    Eigen::Map<Eigen::VectorXf> shift; ///< out, layer norm only (size 0 otherwise).
+  };
+  /// Layer `l` of `buffer`, a span with this network's parameter layout (parameters or gradients).
+  [[nodiscard]] LayerView layer(int l, std::span<float> buffer) const;
+  /// Layer `l` of this network's own parameters.
+  [[nodiscard]] LayerView layer(int l) { return layer(l, params_); }
+
+  /// Forward pass of `input` (input_size × batch); the result (output_size × batch) stays valid
+  /// until the next forward() and is what backward() differentiates.
+  ConstMatrixMap forward(const ConstMatrixMap& input);
+  /// Forward pass of one sample; writes output_size values. Allocates nothing.
+  void forward(std::span<const float> input, std::span<float> output);
+
+  /// Backprop through the last forward(): given dL/dy (output_size × batch), writes dL/dθ into
+  /// `grads` (parameter_count values, overwritten; empty to skip) and, if `grad_input` is not
+  /// null, dL/dx (input_size × batch) into it.
+  void backward(const ConstMatrixMap& grad_output, std::span<float> grads,
+                MatrixMap* grad_input = nullptr);
+
+  /// Floating-point operations of the matrix products of one forward pass (2·m·n·k each).
+  [[nodiscard]] double forward_flops(int batch) const;
+  /// Of one backward pass: weight gradients always, input gradients of layer 1 if asked.
+  [[nodiscard]] double backward_flops(int batch, bool grad_input) const;
+
+ private:
+  struct Offsets {
+    std::size_t weight, bias, gain, shift;
+  };
+  void reserve(int batch);
+  [[nodiscard]] bool normed(int l) const { return spec_.layer_norm && l + 1 < layer_count(); }
+
+  MlpSpec spec_;
+  std::vector<float> params_;
+  std::vector<Offsets> offsets_;
+  // Workspace per layer, capacity `capacity_` columns: pre-activations and activations, layer
+  // norm's normalised values and per-column inverse std, and the backward pass's deltas.
+  int capacity_ = 0;
+  int batch_ = 0;
+  std::vector<std::vector<float>> act_, normalized_, inv_std_, delta_;
+  std::vector<float> input_copy_;
+};
+
+/// target ← τ·source + (1 − τ)·target over the whole buffer (Polyak averaging).
+void soft_update(Mlp& target, const Mlp& source, float tau);
+/// target ← source; both must have the same spec (std::invalid_argument otherwise).
+void hard_copy(Mlp& target, const Mlp& source);
+
+}  // namespace aerl

@@ -1,0 +1,36 @@
+#include "core/mlp_policy.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace aerl {
+
+MlpPolicy::MlpPolicy(std::shared_ptr<Mlp> net, std::size_t observation_size, Box action_space)
+    : net_(std::move(net)), space_(std::move(action_space)) {
+  if (static_cast<std::size_t>(net_->input_size()) != observation_size ||
+      static_cast<std::size_t>(net_->output_size()) != space_.size()) {
+    throw std::invalid_argument("policy network maps " + std::to_string(net_->input_size()) + " → " +
+                                std::to_string(net_->output_size()) + ", the environment needs " +
+                                std::to_string(observation_size) + " → " + std::to_string(space_.size()));
+  }
+  for (std::size_t i = 0; i < space_.size(); ++i) {
+    if (!std::isfinite(space_.low[i]) || !std::isfinite(space_.high[i])) {
+      throw std::invalid_argument("policy network needs a bounded action box, got " + space_.describe());
+    }
+  }
+}
+
+void MlpPolicy::act(std::span<const float> observation, std::span<float> action) {
+  net_->forward(observation, action);
+  scale_to_box(space_, action);
+}
+
+void scale_to_box(const Box& box, std::span<float> y) {
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    const float half = 0.5f * (box.high[i] - box.low[i]);
+    y[i] = box.low[i] + half + half * y[i];
+  }
+}
+
+}  // namespace aerl

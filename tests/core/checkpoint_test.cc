@@ -1,0 +1,127 @@
+#include "core/checkpoint.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace aerl {
+namespace {
+
+namespace fs = std::filesystem;
+
+class CheckpointTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("aerl_ckpt_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::create_directories(dir_);
+    path_ = dir_ / "net.ckpt";
+    Rng rng(5);
+    net_.init(rng, 0.1f);
+    save_checkpoint(path_, net_);
+    bytes_ = read(path_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static std::vector<char> read(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+  void write(const std::vector<char>& bytes) {
+    std::ofstream out(path_, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  }
+  void expect_error(const std::string& needle) {
+    try {
+      load_checkpoint(path_);
+      FAIL() << "loaded a bad file; expected: " << needle;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path_.string()), std::string::npos) << e.what();
+    }
+  }
+
+  fs::path dir_, path_;
+  Mlp net_{MlpSpec{{4, 8, 8, 2}, Activation::elu, OutputActivation::tanh, true}};
+  std::vector<char> bytes_;
+};
+
+// Header offsets: magic 0, version 8, n 12, sizes 16.., then 4 bytes of flags, count, checksum.
+constexpr std::size_t kVersionAt = 8, kFirstWidthAt = 16, kFlagsAt = 16 + 4 * 4;
+
+TEST_F(CheckpointTest, RoundTripKeepsShapeAndEveryParameter) {
+  const Mlp loaded = load_checkpoint(path_);
+  EXPECT_EQ(loaded.spec(), net_.spec());
+  EXPECT_TRUE(std::equal(loaded.parameters().begin(), loaded.parameters().end(), net_.parameters().begin()));
+  EXPECT_EQ(bytes_.size(), kFlagsAt + 4 + 8 + 8 + net_.parameter_count() * 4);
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    EXPECT_EQ(entry.path(), path_) << "temporary file left behind";
+  }
+}
+
+TEST_F(CheckpointTest, MissingFile) {
+  fs::remove(path_);
+  expect_error("cannot open");
+}
+
+TEST_F(CheckpointTest, BadMagic) {
+  bytes_[0] = 'X';
+  write(bytes_);
+  expect_error("not an AERL checkpoint");
+}
+
+TEST_F(CheckpointTest, UnsupportedVersion) {
+  bytes_[kVersionAt] = 9;
+  write(bytes_);
+  expect_error("version 9");
+}
+
+TEST_F(CheckpointTest, ImpossibleWidth) {
+  bytes_[kFirstWidthAt] = 0;
+  write(bytes_);
+  expect_error("layer width 0");
+}
+
+TEST_F(CheckpointTest, BadActivationByte) {
+  bytes_[kFlagsAt] = 7;
+  write(bytes_);
+  expect_error("invalid activation");
+}
+
+TEST_F(CheckpointTest, ShapeMismatchingTheParameterCount) {
+  bytes_[kFirstWidthAt] = 5;  // 5 inputs need 8 more weights than the file holds
+  write(bytes_);
+  expect_error("parameters, its layer shape has");
+}
+
+TEST_F(CheckpointTest, Truncated) {
+  bytes_.resize(bytes_.size() - 3);
+  write(bytes_);
+  expect_error("truncated");
+  bytes_.resize(10);
+  write(bytes_);
+  expect_error("truncated");
+}
+
+TEST_F(CheckpointTest, TrailingData) {
+  bytes_.push_back(0);
+  write(bytes_);
+  expect_error("trailing data");
+}
+
+TEST_F(CheckpointTest, FlippedParameterBitIsCorruption) {
+  bytes_[bytes_.size() - 5] ^= 0x10;
+  write(bytes_);
+  expect_error("corrupted");
+}
+
+TEST_F(CheckpointTest, UnwritableDirectory) {
+  EXPECT_THROW(save_checkpoint(dir_ / "missing" / "net.ckpt", net_), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace aerl
