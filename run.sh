@@ -12,7 +12,7 @@ set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 packages=(build-essential cmake ninja-build libeigen3-dev libbullet-dev libbox2d-dev
-          libtinyxml2-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev libgtest-dev)
+          libtinyxml2-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libbenchmark-dev libgtest-dev)
 
 usage() {
   sed -n '2,11p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'

@@ -1,3 +1,11 @@
 # aerl_algos: the learning algorithms (DDPG, TD3, ERL, AERL); they name no environment.
-add_library(aerl_algos INTERFACE)
-target_link_libraries(aerl_algos INTERFACE aerl_core)
+add_library(aerl_algos
+  actor_critic.cc
+  config_fields.cc
+  ddpg.cc
+  off_policy.cc
+  presets.cc
+  td3.cc
+  trainer.cc
+)
+target_link_libraries(aerl_algos PUBLIC aerl_core yaml-cpp nlohmann_json::nlohmann_json)

@@ -1,12 +1,30 @@
 # The `aerl` program and the Google Benchmark programs.
 
+# Facts of this build for config.json; refreshed whenever CMake configures (run.sh does so each build).
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+                WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" OUTPUT_VARIABLE AERL_GIT_REVISION
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT AERL_GIT_REVISION)
+  set(AERL_GIT_REVISION "unknown")
+endif()
+if(AERL_NATIVE)
+  set(AERL_NATIVE_BOOL true)
+else()
+  set(AERL_NATIVE_BOOL false)
+endif()
+configure_file(build_info.h.in "${PROJECT_BINARY_DIR}/generated/bench/build_info.h" @ONLY)
+
 add_executable(aerl
   aerl_main.cc
   envs_command.cc
   policy_factory.cc
   rollout_command.cc
+  stop_signal.cc
   trace_csv.cc
+  train_command.cc
 )
+target_include_directories(aerl PRIVATE "${PROJECT_BINARY_DIR}/generated")
+target_compile_definitions(aerl PRIVATE AERL_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(aerl PRIVATE aerl_envs aerl_algos CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(bench_envs

@@ -11,4 +11,7 @@ void add_envs_command(CLI::App& app);
 /// `aerl rollout`: runs a policy for some episodes and summarises them.
 void add_rollout_command(CLI::App& app);
 
+/// `aerl train`: trains an algorithm on an environment.
+void add_train_command(CLI::App& app);
+
 }  // namespace aerl::cli

@@ -5,6 +5,7 @@ find_package(box2d 2.4 REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+find_package(yaml-cpp 0.7 REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(GTest REQUIRED)
 

@@ -1,13 +1,16 @@
 # aerl_core: engine- and algorithm-agnostic machinery.
 add_library(aerl_core
   adam.cc
+  atomic_file.cc
   checkpoint.cc
   env.cc
   mlp.cc
   mlp_policy.cc
   policy.cc
+  replay_buffer.cc
   rng.cc
   rollout.cc
+  run_log.cc
   spaces.cc
 )
 target_include_directories(aerl_core PUBLIC "${PROJECT_SOURCE_DIR}")

@@ -1,7 +1,5 @@
 #include "core/checkpoint.h"
 
-#include <unistd.h>
-
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -10,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "core/atomic_file.h"
 
 namespace aerl {
 namespace {
@@ -83,24 +83,7 @@ void save_checkpoint(const std::filesystem::path& path, const Mlp& net) {
   put<std::uint64_t>(bytes, fnv1a(p, param_bytes, fnv1a(bytes.data(), bytes.size())));
   bytes.insert(bytes.end(), p, p + param_bytes);
 
-  std::filesystem::path temporary = path;
-  temporary += ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw std::runtime_error("cannot write checkpoint '" + path.string() + "'");
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::filesystem::remove(temporary, error);
-    throw std::runtime_error("cannot write checkpoint '" + path.string() + "': rename failed");
-  }
+  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 Mlp load_checkpoint(const std::filesystem::path& path) {

@@ -1,17 +1,25 @@
 # GoogleTest programs, one per module, mirroring the source tree.
 include(GoogleTest)
 
-# aerl_add_test(NAME SOURCES ... LIBS ...): a test program whose tests ctest discovers at run time.
+# aerl_add_test(NAME SOURCES ... LIBS ... [LABELS ...]): a test program whose tests ctest
+# discovers at run time; LABELS (e.g. learning) let the default test command leave them out.
 function(aerl_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+  target_compile_definitions(${name} PRIVATE AERL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  if(T_LABELS)
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30
+                         PROPERTIES LABELS "${T_LABELS}" TIMEOUT 1800)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+  endif()
 endfunction()
 
 aerl_add_test(core_test
   SOURCES core/adam_test.cc core/checkpoint_test.cc core/env_test.cc core/mlp_policy_test.cc
-          core/policy_test.cc core/rng_test.cc core/rollout_test.cc core/spaces_test.cc
+          core/policy_test.cc core/replay_buffer_test.cc core/rng_test.cc core/rollout_test.cc
+          core/spaces_test.cc
   LIBS aerl_core)
 # Apart, because it replaces the global operator new to count allocations.
 aerl_add_test(mlp_test SOURCES core/mlp_test.cc LIBS aerl_core)
@@ -19,6 +27,10 @@ aerl_add_test(envs_test
   SOURCES envs/classic/mountain_car_continuous_test.cc envs/classic/pendulum_test.cc
           envs/registry_test.cc
   LIBS aerl_envs)
+aerl_add_test(algos_test
+  SOURCES algos/actor_critic_test.cc algos/presets_test.cc algos/trainer_test.cc
+  LIBS aerl_algos aerl_envs)
+aerl_add_test(learning_test SOURCES algos/learning_test.cc LIBS aerl_algos aerl_envs LABELS learning)
 aerl_add_test(cli_test SOURCES bench/cli_test.cc LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>")
 add_dependencies(cli_test aerl)

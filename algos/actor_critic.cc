@@ -1,0 +1,153 @@
+#include "algos/actor_critic.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace aerl {
+namespace {
+
+template <class T>
+void require(bool ok, const char* field, T value, const char* expected) {
+  if (!ok) {
+    throw std::invalid_argument(std::string(field) + " is " + std::to_string(value) + ", expected " + expected);
+  }
+}
+
+MlpSpec spec_of(int in, const std::vector<int>& hidden, int out, Activation a, OutputActivation o, bool norm) {
+  MlpSpec spec{{in}, a, o, norm};
+  spec.sizes.insert(spec.sizes.end(), hidden.begin(), hidden.end());
+  spec.sizes.push_back(out);
+  return spec;
+}
+
+}  // namespace
+
+void ActorCriticConfig::validate() const {
+  for (int w : actor_hidden) require(w >= 1, "actor_hidden[]", w, "≥ 1");
+  for (int w : critic_hidden) require(w >= 1, "critic_hidden[]", w, "≥ 1");
+  require(final_layer_scale > 0, "final_layer_scale", final_layer_scale, "> 0");
+  require(actor_lr > 0, "actor_lr", actor_lr, "> 0");
+  require(critic_lr > 0, "critic_lr", critic_lr, "> 0");
+  require(critic_max_grad_norm >= 0, "critic_max_grad_norm", critic_max_grad_norm, "≥ 0 (0 = no clip)");
+  require(gamma >= 0 && gamma <= 1, "gamma", gamma, "in [0, 1]");
+  require(tau > 0 && tau <= 1, "tau", tau, "in (0, 1]");
+  require(batch_size >= 1, "batch_size", batch_size, "≥ 1");
+  require(buffer_size >= batch_size, "buffer_size", buffer_size, "≥ batch_size");
+  require(random_steps >= 0, "random_steps", random_steps, "≥ 0");
+  require(learning_starts >= 1, "learning_starts", learning_starts, "≥ 1");
+}
+
+ConfigFields ActorCriticConfig::fields() {
+  return {config_field("actor_hidden", actor_hidden),
+          config_field("critic_hidden", critic_hidden),
+          config_field("actor_activation", actor_activation),
+          config_field("critic_activation", critic_activation),
+          config_field("actor_layer_norm", actor_layer_norm),
+          config_field("critic_layer_norm", critic_layer_norm),
+          config_field("final_layer_scale", final_layer_scale),
+          config_field("actor_lr", actor_lr),
+          config_field("critic_lr", critic_lr),
+          config_field("critic_max_grad_norm", critic_max_grad_norm),
+          config_field("gamma", gamma),
+          config_field("tau", tau),
+          config_field("batch_size", batch_size),
+          config_field("buffer_size", buffer_size),
+          config_field("random_steps", random_steps),
+          config_field("learning_starts", learning_starts)};
+}
+
+ActorCritic::ActorCritic(int obs_dim, int act_dim, const ActorCriticConfig& config, int critic_count, Rng rng)
+    : config_(config),
+      obs_dim_(obs_dim),
+      act_dim_(act_dim),
+      rng_(rng),
+      actor_(spec_of(obs_dim, config.actor_hidden, act_dim, config.actor_activation, OutputActivation::tanh,
+                     config.actor_layer_norm)),
+      target_actor_(actor_.spec()),
+      actor_opt_(actor_.parameter_count(), AdamConfig{.learning_rate = config.actor_lr}) {
+  config_.validate();
+  actor_.init(rng_, config_.final_layer_scale);
+  hard_copy(target_actor_, actor_);
+  const MlpSpec critic_spec = spec_of(obs_dim + act_dim, config.critic_hidden, 1, config.critic_activation,
+                                      OutputActivation::linear, config.critic_layer_norm);
+  for (int i = 0; i < critic_count; ++i) {
+    critics_.emplace_back(critic_spec);
+    critics_.back().init(rng_, config_.final_layer_scale);
+    target_critics_.push_back(critics_.back());
+    critic_opts_.emplace_back(critics_.back().parameter_count(),
+                              AdamConfig{.learning_rate = config.critic_lr, .max_grad_norm = config.critic_max_grad_norm});
+  }
+  grads_.resize(std::max(actor_.parameter_count(), critics_.front().parameter_count()));
+}
+
+void ActorCritic::act(std::span<const float> obs, std::span<float> action) { actor_.forward(obs, action); }
+
+const Matrix& ActorCritic::critic_input(const Matrix& obs, const Matrix& action) {
+  critic_input_.resize(obs_dim_ + act_dim_, obs.cols());
+  critic_input_.topRows(obs_dim_) = obs;
+  critic_input_.bottomRows(act_dim_) = action;
+  return critic_input_;
+}
+
+const Eigen::RowVectorXf& ActorCritic::targets(const TransitionBatch& batch, const Matrix& next_action) {
+  const Matrix& input = critic_input(batch.next_obs, next_action);
+  const ConstMatrixMap in(input.data(), input.rows(), input.cols());
+  y_ = target_critics_[0].forward(in);
+  last_flops_ += target_critics_[0].forward_flops(static_cast<int>(input.cols()));
+  for (std::size_t i = 1; i < target_critics_.size(); ++i) {
+    y_ = y_.cwiseMin(target_critics_[i].forward(in));
+    last_flops_ += target_critics_[i].forward_flops(static_cast<int>(input.cols()));
+  }
+  y_ = batch.reward + config_.gamma * batch.not_done.cwiseProduct(y_);
+  return y_;
+}
+
+void ActorCritic::critic_step(int i, const TransitionBatch& batch, const Eigen::RowVectorXf& y) {
+  Mlp& critic = critics_[i];
+  const Matrix& input = critic_input(batch.obs, batch.action);
+  const int n = static_cast<int>(input.cols());
+  const ConstMatrixMap q = critic.forward(ConstMatrixMap(input.data(), input.rows(), n));
+  // d/dq of mean((q − y)²).
+  dq_ = (2.0f / static_cast<float>(n)) * (q - y);
+  std::span<float> grads(grads_.data(), critic.parameter_count());
+  critic.backward(ConstMatrixMap(dq_.data(), 1, n), grads);
+  critic_opts_[i].step(critic.parameters(), grads);
+  last_flops_ += critic.forward_flops(n) + critic.backward_flops(n, false);
+}
+
+void ActorCritic::actor_step(const TransitionBatch& batch) {
+  const int n = static_cast<int>(batch.obs.cols());
+  const ConstMatrixMap pi = actor_.forward(ConstMatrixMap(batch.obs.data(), obs_dim_, n));
+  const Matrix& input = critic_input(batch.obs, pi);
+  Mlp& critic = critics_[0];
+  critic.forward(ConstMatrixMap(input.data(), input.rows(), n));
+  // d/dq of −mean(q), back through the critic to its action inputs, then through the actor.
+  dq_.setConstant(n, -1.0f / static_cast<float>(n));
+  critic_grad_input_.resize(obs_dim_ + act_dim_, n);
+  MatrixMap grad_input(critic_grad_input_.data(), obs_dim_ + act_dim_, n);
+  critic.backward(ConstMatrixMap(dq_.data(), 1, n), {}, &grad_input);
+  action_grad_ = critic_grad_input_.bottomRows(act_dim_);
+  std::span<float> grads(grads_.data(), actor_.parameter_count());
+  actor_.backward(ConstMatrixMap(action_grad_.data(), act_dim_, n), grads);
+  actor_opt_.step(actor_.parameters(), grads);
+  last_flops_ += actor_.forward_flops(n) + critic.forward_flops(n) + critic.backward_flops(n, true) +
+                 actor_.backward_flops(n, false);
+}
+
+void ActorCritic::soft_update_targets() {
+  soft_update(target_actor_, actor_, config_.tau);
+  for (std::size_t i = 0; i < critics_.size(); ++i) soft_update(target_critics_[i], critics_[i], config_.tau);
+}
+
+double ActorCritic::td_error(const TransitionBatch& batch, int i) {
+  const int n = static_cast<int>(batch.obs.cols());
+  next_action_ = target_actor_.forward(ConstMatrixMap(batch.next_obs.data(), obs_dim_, n));
+  const Eigen::RowVectorXf y = targets(batch, next_action_);
+  const Matrix& input = critic_input(batch.obs, batch.action);
+  const Eigen::RowVectorXf q = critics_[i].forward(ConstMatrixMap(input.data(), input.rows(), n));
+  return (q - y).squaredNorm() / n;
+}
+
+}  // namespace aerl

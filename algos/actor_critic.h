@@ -1,0 +1,111 @@
+#pragma once
+/// @file The deterministic actor-critic learner that DDPG and TD3 share.
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "algos/config_fields.h"
+#include "core/adam.h"
+#include "core/mlp.h"
+#include "core/replay_buffer.h"
+#include "core/rng.h"
+
+namespace aerl {
+
+/// Hyperparameters common to DDPG and TD3. Actions are in normalised units: the actor's tanh
+/// output in [-1, 1] maps affinely onto the env's box (see MlpPolicy); the buffer stores them so.
+struct ActorCriticConfig {
+  std::vector<int> actor_hidden{256, 256};   ///< Actor hidden widths.
+  std::vector<int> critic_hidden{256, 256};  ///< Critic hidden widths (input [s; a]).
+  Activation actor_activation = Activation::relu;   ///< Actor hidden nonlinearity.
+  Activation critic_activation = Activation::relu;  ///< Critic hidden nonlinearity.
+  bool actor_layer_norm = false;    ///< Layer norm in the actor's hidden layers.
+  bool critic_layer_norm = false;   ///< Layer norm in the critic's hidden layers.
+  float final_layer_scale = 1.0f;   ///< Scale of the output layers' initial weights (ERL: 0.1).
+  float actor_lr = 3e-4f;           ///< Actor Adam step size.
+  float critic_lr = 3e-4f;          ///< Critic Adam step size.
+  float critic_max_grad_norm = 0;   ///< Critic gradient-norm clip; 0 = none (ERL: 10).
+  float gamma = 0.99f;              ///< Discount.
+  float tau = 0.005f;               ///< Polyak rate of the target networks.
+  int batch_size = 256;             ///< Minibatch size.
+  int buffer_size = 1'000'000;      ///< Replay capacity.
+  int random_steps = 25'000;        ///< Uniform-random actions before the actor acts.
+  int learning_starts = 25'000;     ///< Gradient updates begin once this many steps were taken.
+
+  /// Throws std::invalid_argument naming the field and value when one is out of range.
+  void validate() const;
+  /// The named fields, for presets and config.json.
+  ConfigFields fields();
+};
+
+/// Actor, critics, their targets and optimisers, and the update steps DDPG and TD3 share.
+class ActorCritic {
+ public:
+  virtual ~ActorCritic() = default;
+
+  /// The deterministic action π(s) in normalised units.
+  void act(std::span<const float> obs, std::span<float> action);
+  /// π(s) plus the learner's exploration noise, clipped to [-1, 1].
+  virtual void explore(std::span<const float> obs, std::span<float> action) = 0;
+  /// Called at the start of every training episode (resets temporally correlated noise).
+  virtual void start_episode() {}
+  /// One gradient step on a minibatch sampled from `buffer`.
+  virtual void update(const ReplayBuffer& buffer) = 0;
+
+  /// The actor network.
+  [[nodiscard]] Mlp& actor() { return actor_; }
+  /// The actor network, read-only.
+  [[nodiscard]] const Mlp& actor() const { return actor_; }
+  /// Critic `i` (0 or, for TD3, 1).
+  [[nodiscard]] const Mlp& critic(int i) const { return critics_[i]; }
+  /// Target critic `i`.
+  [[nodiscard]] const Mlp& target_critic(int i) const { return target_critics_[i]; }
+  /// The target actor.
+  [[nodiscard]] const Mlp& target_actor() const { return target_actor_; }
+  /// Gradient updates made.
+  [[nodiscard]] long updates() const { return updates_; }
+  /// The shared configuration.
+  [[nodiscard]] const ActorCriticConfig& base_config() const { return config_; }
+  /// Floating-point operations of the matrix products of the last update() (for benchmarks).
+  [[nodiscard]] double last_update_flops() const { return last_flops_; }
+
+  /// Mean squared TD error of critic `i` on `batch` against the current targets (for tests).
+  double td_error(const TransitionBatch& batch, int i);
+
+ protected:
+  /// Builds actor and `critic_count` critics with their targets, initialised from `rng`.
+  ActorCritic(int obs_dim, int act_dim, const ActorCriticConfig& config, int critic_count, Rng rng);
+
+  /// Target values y = r + γ·not_done·min_i Q'_i(s', a') for the next actions `next_action`.
+  const Eigen::RowVectorXf& targets(const TransitionBatch& batch, const Matrix& next_action);
+  /// One Adam step of critic `i` on the MSE between Q_i(s, a) and `y`.
+  void critic_step(int i, const TransitionBatch& batch, const Eigen::RowVectorXf& y);
+  /// One Adam step of the actor on −mean Q_0(s, π(s)).
+  void actor_step(const TransitionBatch& batch);
+  /// Polyak-averages every target network towards its network.
+  void soft_update_targets();
+  /// Samples `out` from `buffer` with the learner's generator.
+  void sample(const ReplayBuffer& buffer, TransitionBatch& out) { buffer.sample(config_.batch_size, rng_, out); }
+
+  ActorCriticConfig config_;
+  int obs_dim_, act_dim_;
+  Rng rng_;
+  Mlp actor_, target_actor_;
+  std::vector<Mlp> critics_, target_critics_;
+  Adam actor_opt_;
+  std::vector<Adam> critic_opts_;
+  long updates_ = 0;
+  double last_flops_ = 0.0;
+  Matrix next_action_;  ///< Workspace for the target actor's next actions.
+
+ private:
+  // Stacks [s; a] into critic_input_.
+  const Matrix& critic_input(const Matrix& obs, const Matrix& action);
+
+  Matrix critic_input_, critic_grad_input_, action_grad_;
+  Eigen::RowVectorXf y_, dq_;
+  std::vector<float> grads_;
+};
+
+}  // namespace aerl

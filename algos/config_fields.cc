@@ -1,0 +1,43 @@
+#include "algos/config_fields.h"
+
+namespace aerl {
+
+void set_config_field(ConfigFields& fields, const std::string& key, const YAML::Node& value,
+                      const std::string& where) {
+  for (ConfigField& field : fields) {
+    if (field.name == key) {
+      try {
+        field.set(value);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(where + ": " + e.what());
+      }
+      return;
+    }
+  }
+  std::string known;
+  for (const ConfigField& field : fields) known += (known.empty() ? "" : ", ") + field.name;
+  throw std::invalid_argument(where + ": unknown key '" + key + "'; known keys: " + known);
+}
+
+void apply_override(ConfigFields& fields, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw std::invalid_argument("--set expects key=value, got '" + assignment + "'");
+  }
+  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception&) {
+    throw std::invalid_argument("--set " + key + ": cannot read value '" + text + "'");
+  }
+  set_config_field(fields, key, value, "--set " + key);
+}
+
+nlohmann::ordered_json to_json(const ConfigFields& fields) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const ConfigField& field : fields) j[field.name] = field.get();
+  return j;
+}
+
+}  // namespace aerl

@@ -1,0 +1,60 @@
+#include "algos/off_policy.h"
+
+#include "core/mlp_policy.h"
+
+namespace aerl {
+
+OffPolicyAlgorithm::OffPolicyAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, Rng rng)
+    : learner_(std::move(learner)),
+      env_(env),
+      rng_(rng),
+      buffer_(static_cast<std::size_t>(learner_->base_config().buffer_size),
+              static_cast<int>(env.spec().observation_space.size()),
+              static_cast<int>(env.spec().action_space.size())),
+      obs_(env.spec().observation_space.size()),
+      next_obs_(obs_.size()),
+      action_(env.spec().action_space.size()),
+      env_action_(action_.size()) {}
+
+long OffPolicyAlgorithm::iterate() {
+  if (!running_) {
+    env_.reset(rng_.next_u64(), obs_);
+    learner_->start_episode();
+    episode_return_ = 0.0;
+    running_ = true;
+  }
+  if (steps_ < learner_->base_config().random_steps) {
+    for (float& a : action_) a = static_cast<float>(rng_.uniform(-1.0, 1.0));
+  } else {
+    learner_->explore(obs_, action_);
+  }
+  env_action_ = action_;
+  scale_to_box(env_.spec().action_space, env_action_);
+  const StepResult r = env_.step(env_action_, next_obs_);
+  ++steps_;
+  episode_return_ += r.reward;
+  if (r.truncation == Truncation::non_finite) {
+    ++unstable_;
+  } else {
+    buffer_.add(obs_, action_, static_cast<float>(r.reward), next_obs_, r.terminated);
+  }
+  if (steps_ >= learner_->base_config().learning_starts) learner_->update(buffer_);
+  if (r.terminated || r.truncated) {
+    running_ = false;
+    ++episodes_;
+    last_return_ = episode_return_;
+  } else {
+    obs_.swap(next_obs_);
+  }
+  return 1;
+}
+
+std::vector<std::string> OffPolicyAlgorithm::log_columns() const {
+  return {"updates", "train_return", "unstable_episodes"};
+}
+
+std::vector<double> OffPolicyAlgorithm::log_values() const {
+  return {static_cast<double>(learner_->updates()), last_return_, static_cast<double>(unstable_)};
+}
+
+}  // namespace aerl

@@ -1,0 +1,45 @@
+#pragma once
+/// @file Training one DDPG or TD3 learner step by step in an environment.
+
+#include <memory>
+#include <vector>
+
+#include "algos/actor_critic.h"
+#include "algos/algorithm.h"
+#include "core/env.h"
+#include "core/replay_buffer.h"
+
+namespace aerl {
+
+/// The RL baseline loop: each iterate() takes one env step (uniformly random actions for the
+/// first `random_steps`, then the learner's exploration), stores it, and makes one gradient
+/// update once `learning_starts` steps were taken — one update per step, as TD3's reference does.
+/// A transition whose next observation is not finite (Truncation::non_finite) is not stored.
+class OffPolicyAlgorithm final : public Algorithm {
+ public:
+  /// Trains `learner` in `env` (which it steps; it must outlive this), seeds from `rng`.
+  OffPolicyAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, Rng rng);
+
+  long iterate() override;
+  [[nodiscard]] const Mlp& evaluation_actor() const override { return learner_->actor(); }
+  [[nodiscard]] long episodes() const override { return episodes_; }
+  [[nodiscard]] std::vector<std::string> log_columns() const override;
+  [[nodiscard]] std::vector<double> log_values() const override;
+
+  /// The learner.
+  [[nodiscard]] ActorCritic& learner() { return *learner_; }
+  /// The replay buffer.
+  [[nodiscard]] const ReplayBuffer& buffer() const { return buffer_; }
+
+ private:
+  std::unique_ptr<ActorCritic> learner_;
+  Env& env_;
+  Rng rng_;
+  ReplayBuffer buffer_;
+  std::vector<float> obs_, next_obs_, action_, env_action_;
+  bool running_ = false;
+  long steps_ = 0, episodes_ = 0, unstable_ = 0;
+  double episode_return_ = 0.0, last_return_ = 0.0;
+};
+
+}  // namespace aerl

@@ -1,0 +1,59 @@
+#pragma once
+/// @file The training loop around any Algorithm: budget, periodic evaluation, logs, checkpoints.
+
+#include <atomic>
+#include <cstdint>
+
+#include "algos/algorithm.h"
+#include "algos/config_fields.h"
+#include "core/env.h"
+#include "core/run_log.h"
+
+namespace aerl {
+
+/// Budget and evaluation protocol (Section 4.2: 5 episodes without exploration noise).
+struct TrainerConfig {
+  long steps = 100'000;   ///< Environment-step budget, every individual's steps counted.
+  long eval_every = 5'000;  ///< Evaluate after each multiple of this many steps.
+  int eval_episodes = 5;  ///< Episodes per evaluation.
+  /// Throws std::invalid_argument naming the field and value when one is out of range.
+  void validate() const;
+  /// The named fields.
+  ConfigFields fields();
+};
+
+/// How a run ended.
+struct TrainResult {
+  long steps = 0;              ///< Environment steps taken.
+  long episodes = 0;           ///< Training episodes finished.
+  double wall_s = 0.0;         ///< Wall-clock seconds.
+  double final_eval_mean = 0;  ///< Mean return of the last evaluation.
+  double final_eval_std = 0;   ///< Its standard deviation.
+  double best_eval_mean = 0;   ///< Best evaluation mean (whose actor is best.ckpt).
+  bool interrupted = false;    ///< Stopped by a signal before the budget was spent.
+};
+
+/// Runs an Algorithm for a step budget. Every `eval_every` steps it evaluates the algorithm's
+/// evaluation actor for `eval_episodes` episodes on its own env instance with its own seeds,
+/// appends a row to progress.csv (steps, episodes, wall_s, fps, eval_mean, eval_std, then the
+/// algorithm's columns) and writes last.ckpt and, when the mean improved, best.ckpt.
+/// Every file is written atomically; a stop request ends the run after the current unit of work
+/// with a final evaluation, so that all files are complete.
+class Trainer {
+ public:
+  /// `eval_env` is used for evaluations only; `seed` derives their episode seeds.
+  Trainer(TrainerConfig config, Algorithm& algorithm, Env& eval_env, const RunLog& log, std::uint64_t seed);
+
+  /// Trains until the budget is spent or `stop` becomes true; a progress line goes to stderr
+  /// when `show_progress`.
+  TrainResult run(const std::atomic<bool>& stop, bool show_progress);
+
+ private:
+  TrainerConfig config_;
+  Algorithm& algorithm_;
+  Env& eval_env_;
+  const RunLog& log_;
+  std::uint64_t seed_;
+};
+
+}  // namespace aerl

@@ -1,0 +1,148 @@
+// `aerl train`: trains an algorithm on an environment with a preset, writing runs/<name>/.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "algos/ddpg.h"
+#include "algos/off_policy.h"
+#include "algos/presets.h"
+#include "algos/td3.h"
+#include "algos/trainer.h"
+#include "bench/build_info.h"
+#include "bench/commands.h"
+#include "bench/stop_signal.h"
+#include "core/run_log.h"
+#include "envs/registry.h"
+
+namespace aerl::cli {
+namespace {
+
+/// The options of one `aerl train` call.
+struct TrainOptions {
+  std::string algo;
+  std::string env;
+  long steps = 0;
+  std::uint64_t seed = 0;
+  std::string out;
+  long eval_every = 0;
+  std::vector<std::string> overrides;
+  std::string presets;
+  bool force = false;
+};
+
+// Stream indices of a run's generators, derived from its seed.
+constexpr std::uint64_t kLearnerStream = 1, kTrainingStream = 2;
+
+std::string default_presets_dir() {
+  const char* env = std::getenv("AERL_DATA_DIR");
+  return std::string(env != nullptr ? env : AERL_DEFAULT_DATA_DIR) + "/presets";
+}
+
+nlohmann::ordered_json run_metadata(const TrainOptions& o) {
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  const std::time_t now = std::time(nullptr);
+  char started[32];
+  std::strftime(started, sizeof started, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return {{"algo", o.algo},
+          {"env", o.env},
+          {"seed", o.seed},
+          {"git_revision", build_info::kGitRevision},
+          {"host", host},
+          {"started_at", started},
+          {"build", {{"type", build_info::kBuildType}, {"compiler", build_info::kCompiler}, {"native", build_info::kNative}}},
+          {"libraries",
+           {{"eigen", build_info::kEigen},
+            {"box2d", build_info::kBox2d},
+            {"bullet", build_info::kBullet},
+            {"yaml-cpp", build_info::kYamlCpp},
+            {"nlohmann-json", build_info::kNlohmannJson},
+            {"cli11", build_info::kCli11}}}};
+}
+
+// Resolves the learner's and the trainer's configs: preset defaults, preset env overrides,
+// then --steps/--eval-every, then each --set in order.
+template <class Config>
+nlohmann::ordered_json resolve(const TrainOptions& o, Config& config, TrainerConfig& trainer) {
+  ConfigFields fields = config.fields();
+  for (ConfigField& f : trainer.fields()) fields.push_back(std::move(f));
+  apply_preset(std::filesystem::path(o.presets) / (o.algo + ".yml"), o.env, fields);
+  trainer.steps = o.steps;
+  if (o.eval_every > 0) trainer.eval_every = o.eval_every;
+  for (const std::string& assignment : o.overrides) apply_override(fields, assignment);
+  config.validate();
+  trainer.validate();
+  return to_json(fields);
+}
+
+void run(const TrainOptions& o) {
+  const EnvEntry& entry = find_env(o.env);
+  auto env = entry.make();
+  auto eval_env = entry.make();
+  const int obs_dim = static_cast<int>(env->spec().observation_space.size());
+  const int act_dim = static_cast<int>(env->spec().action_space.size());
+
+  TrainerConfig trainer_config;
+  nlohmann::ordered_json resolved;
+  std::unique_ptr<ActorCritic> learner;
+  if (o.algo == "td3") {
+    Td3Config config;
+    resolved = resolve(o, config, trainer_config);
+    learner = std::make_unique<Td3>(obs_dim, act_dim, config, Rng(o.seed, kLearnerStream));
+  } else if (o.algo == "ddpg") {
+    DdpgConfig config;
+    resolved = resolve(o, config, trainer_config);
+    learner = std::make_unique<Ddpg>(obs_dim, act_dim, config, Rng(o.seed, kLearnerStream));
+  } else {
+    throw std::invalid_argument("unknown algorithm '" + o.algo + "'; expected td3 or ddpg");
+  }
+
+  const std::filesystem::path dir = o.out.empty() ? std::filesystem::path("runs") / (o.algo + "-" + o.env + "-s" + std::to_string(o.seed))
+                                                  : std::filesystem::path(o.out);
+  if (std::filesystem::exists(dir / "progress.csv") && !o.force) {
+    throw std::invalid_argument("run directory '" + dir.string() + "' already holds a run; choose another --out or pass --force");
+  }
+  const RunLog log(dir);
+  nlohmann::ordered_json config_json = run_metadata(o);
+  config_json["config"] = resolved;
+  log.write("config.json", config_json.dump(2) + "\n");
+
+  OffPolicyAlgorithm algorithm(std::move(learner), *env, Rng(o.seed, kTrainingStream));
+  Trainer trainer(trainer_config, algorithm, *eval_env, log, o.seed);
+  const auto& stop = install_stop_handlers();
+  const TrainResult r = trainer.run(stop, ::isatty(STDERR_FILENO) == 1);
+  std::printf("%s on %s, seed %llu: %ld steps, %ld episodes, %.1f s (%.0f steps/s)%s\n", o.algo.c_str(), o.env.c_str(),
+              static_cast<unsigned long long>(o.seed), r.steps, r.episodes, r.wall_s, r.steps / std::max(r.wall_s, 1e-9),
+              r.interrupted ? ", interrupted" : "");
+  std::printf("final evaluation %.2f ± %.2f, best %.2f; files in %s\n", r.final_eval_mean, r.final_eval_std,
+              r.best_eval_mean, dir.string().c_str());
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app) {
+  auto o = std::make_shared<TrainOptions>();
+  o->presets = default_presets_dir();
+  auto* cmd = app.add_subcommand("train", "Train an algorithm on an environment (files in runs/<name>/)");
+  cmd->add_option("--algo", o->algo, "td3 or ddpg")->required();
+  cmd->add_option("--env", o->env, "Environment id (see `aerl envs`)")->required();
+  cmd->add_option("--steps", o->steps, "Environment-step budget")->required()->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", o->seed, "Run seed")->capture_default_str();
+  cmd->add_option("--out", o->out, "Run directory (default runs/<algo>-<env>-s<seed>)");
+  cmd->add_option("--eval-every", o->eval_every, "Evaluate every E steps (default: the preset's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--set", o->overrides, "Override a config field: key=value (repeatable)");
+  cmd->add_option("--presets", o->presets, "Directory of <algo>.yml presets")->capture_default_str();
+  cmd->add_flag("--force", o->force, "Overwrite an existing run directory");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace aerl::cli

@@ -1,0 +1,47 @@
+#pragma once
+/// @file The files of one training run: progress.csv (one row per evaluation) and JSON files.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace aerl {
+
+/// A run directory whose CSV tables are rewritten atomically on every append, so that an
+/// interrupted or killed run leaves only complete files.
+class RunLog {
+ public:
+  /// Creates `dir` (and its parents) if needed; throws std::runtime_error if it cannot.
+  explicit RunLog(std::filesystem::path dir);
+
+  /// The run directory.
+  [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
+
+  /// A CSV table `name` (e.g. "progress.csv") with a fixed header, kept in memory and rewritten
+  /// whole, atomically, on each row.
+  class Table {
+   public:
+    /// Appends one row (as many values as columns) and rewrites the file.
+    void append(const std::vector<double>& values);
+    /// Rows appended so far.
+    [[nodiscard]] std::size_t rows() const { return rows_; }
+
+   private:
+    friend class RunLog;
+    Table(std::filesystem::path path, const std::vector<std::string>& columns);
+    std::filesystem::path path_;
+    std::size_t columns_;
+    std::size_t rows_ = 0;
+    std::string text_;
+  };
+
+  /// A new table `name` in the run directory with header `columns` (written at once).
+  [[nodiscard]] Table table(const std::string& name, const std::vector<std::string>& columns) const;
+  /// Writes `text` to file `name` in the run directory, atomically.
+  void write(const std::string& name, const std::string& text) const;
+
+ private:
+  std::filesystem::path dir_;
+};
+
+}  // namespace aerl

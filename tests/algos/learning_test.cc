@@ -1,0 +1,55 @@
+// Learning regressions (ctest label `learning`): fixed seeds, the shipped presets, a score to reach.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "algos/ddpg.h"
+#include "algos/off_policy.h"
+#include "algos/presets.h"
+#include "algos/td3.h"
+#include "algos/trainer.h"
+#include "envs/registry.h"
+
+namespace aerl {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Trains `algo` (td3 or ddpg) on `env_id` for `steps` with the shipped preset and seed 0;
+// returns the mean return of the final 5-episode evaluation.
+template <class Config, class Learner>
+double train(const std::string& algo, const std::string& env_id, long steps) {
+  Config config;
+  TrainerConfig trainer_config;
+  ConfigFields fields = config.fields();
+  for (ConfigField& f : trainer_config.fields()) fields.push_back(std::move(f));
+  apply_preset(fs::path(AERL_DATA_DIR) / "presets" / (algo + ".yml"), env_id, fields);
+  trainer_config.steps = steps;
+  auto env = make_env(env_id), eval_env = make_env(env_id);
+  const int obs = static_cast<int>(env->spec().observation_space.size());
+  const int act = static_cast<int>(env->spec().action_space.size());
+  OffPolicyAlgorithm algorithm(std::make_unique<Learner>(obs, act, config, Rng(0, 1)), *env, Rng(0, 2));
+  const fs::path dir = fs::temp_directory_path() / ("aerl_learning_" + algo + "_" + env_id);
+  const RunLog log(dir);
+  Trainer trainer(trainer_config, algorithm, *eval_env, log, 0);
+  std::atomic<bool> stop{false};
+  const TrainResult r = trainer.run(stop, false);
+  fs::remove_all(dir);
+  std::printf("%s on %s: final evaluation %.1f ± %.1f after %ld steps (%.1f s)\n", algo.c_str(), env_id.c_str(),
+              r.final_eval_mean, r.final_eval_std, r.steps, r.wall_s);
+  return r.final_eval_mean;
+}
+
+TEST(LearningTest, Td3SolvesPendulumIn20kSteps) {
+  EXPECT_GE((train<Td3Config, Td3>("td3", "Pendulum-v1", 20'000)), -250.0);
+}
+
+TEST(LearningTest, DdpgLearnsPendulumIn20kSteps) {
+  EXPECT_GE((train<DdpgConfig, Ddpg>("ddpg", "Pendulum-v1", 20'000)), -400.0);
+}
+
+}  // namespace
+}  // namespace aerl

@@ -1,0 +1,121 @@
+// Presets and `--set` overrides reaching config fields, and their errors.
+
+#include "algos/presets.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "algos/ddpg.h"
+#include "algos/td3.h"
+#include "algos/trainer.h"
+
+namespace aerl {
+namespace {
+
+namespace fs = std::filesystem;
+
+class PresetsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    file_ = fs::temp_directory_path() / ("aerl_preset_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".yml");
+    fields_ = config_.fields();
+    for (ConfigField& f : trainer_.fields()) fields_.push_back(std::move(f));
+  }
+  void TearDown() override { fs::remove(file_); }
+  void write(const std::string& text) { std::ofstream(file_) << text; }
+  void expect_error(const std::string& env, const std::string& needle) {
+    try {
+      apply_preset(file_, env, fields_);
+      FAIL() << "accepted; expected: " << needle;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  }
+
+  fs::path file_;
+  Td3Config config_;
+  TrainerConfig trainer_;
+  ConfigFields fields_;
+};
+
+TEST_F(PresetsTest, DefaultsThenEnvOverrides) {
+  write("defaults:\n  batch_size: 100\n  tau: 0.01\n  eval_every: 777\nenvs:\n  Pendulum-v1:\n    tau: 0.02\n    actor_hidden: [64, 32]\n");
+  apply_preset(file_, "Pendulum-v1", fields_);
+  EXPECT_EQ(config_.base.batch_size, 100);
+  EXPECT_FLOAT_EQ(config_.base.tau, 0.02f);
+  EXPECT_EQ(config_.base.actor_hidden, (std::vector<int>{64, 32}));
+  EXPECT_EQ(trainer_.eval_every, 777);
+  Td3Config other;
+  ConfigFields other_fields = other.fields();
+  write("defaults:\n  tau: 0.01\nenvs:\n  Pendulum-v1:\n    tau: 0.02\n");
+  apply_preset(file_, "MountainCarContinuous-v0", other_fields);
+  EXPECT_FLOAT_EQ(other.base.tau, 0.01f);
+}
+
+TEST_F(PresetsTest, UnknownKeyIsNamedWithFileAndLine) {
+  write("defaults:\n  batch_size: 100\n  bacth_size: 3\n");
+  expect_error("Pendulum-v1", "unknown key 'bacth_size'");
+  expect_error("Pendulum-v1", "line 3");
+  expect_error("Pendulum-v1", file_.string());
+}
+
+TEST_F(PresetsTest, BadValueIsNamed) {
+  write("envs:\n  Pendulum-v1:\n    batch_size: many\n");
+  expect_error("Pendulum-v1", "bad value 'many' for 'batch_size': expected an integer");
+  write("defaults:\n  actor_activation: swish\n");
+  expect_error("Pendulum-v1", "actor_activation");
+}
+
+TEST_F(PresetsTest, UnknownSectionAndMalformedYaml) {
+  write("default:\n  tau: 0.1\n");
+  expect_error("Pendulum-v1", "unknown section 'default'");
+  write("defaults:\n  tau: [0.1\n");
+  expect_error("Pendulum-v1", "line");
+  fs::remove(file_);
+  expect_error("Pendulum-v1", "not found");
+}
+
+TEST_F(PresetsTest, SetOverridesAnyFieldAndRefusesBadOnes) {
+  apply_override(fields_, "critic_hidden=[16, 16]");
+  apply_override(fields_, "exploration_noise=0.3");
+  apply_override(fields_, "steps=1234");
+  EXPECT_EQ(config_.base.critic_hidden, (std::vector<int>{16, 16}));
+  EXPECT_FLOAT_EQ(config_.exploration_noise, 0.3f);
+  EXPECT_EQ(trainer_.steps, 1234);
+  EXPECT_THROW(apply_override(fields_, "nonsense"), std::invalid_argument);
+  EXPECT_THROW(apply_override(fields_, "=3"), std::invalid_argument);
+  try {
+    apply_override(fields_, "gama=0.9");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown key 'gama'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("gamma"), std::string::npos) << "lists the known keys";
+  }
+  EXPECT_THROW(apply_override(fields_, "policy_delay=2.5"), std::invalid_argument);
+}
+
+// Every shipped preset loads and validates for every env, with the trainer's fields too.
+template <class Config>
+void load_shipped(const std::string& algo, const std::string& env) {
+  Config config;
+  TrainerConfig trainer;
+  ConfigFields fields = config.fields();
+  for (ConfigField& f : trainer.fields()) fields.push_back(std::move(f));
+  SCOPED_TRACE(algo + " " + env);
+  EXPECT_NO_THROW(apply_preset(fs::path(AERL_DATA_DIR) / "presets" / (algo + ".yml"), env, fields));
+  EXPECT_NO_THROW(config.validate());
+  EXPECT_NO_THROW(trainer.validate());
+}
+
+TEST(ShippedPresetsTest, LoadForEveryEnv) {
+  for (const std::string env : {"Pendulum-v1", "MountainCarContinuous-v0"}) {
+    load_shipped<Td3Config>("td3", env);
+    load_shipped<DdpgConfig>("ddpg", env);
+  }
+}
+
+}  // namespace
+}  // namespace aerl
