@@ -3,7 +3,8 @@
 # configures and builds incrementally, then runs what was asked.
 #
 #   ./run.sh main        the main job (for now: `aerl envs` and a random-policy rollout per env)
-#   ./run.sh test        build and run the test suite (all tests but the `learning` label)
+#   ./run.sh test        build and run the test suite (every test but those labelled `slow`)
+#   ./run.sh learning    only the learning regressions (label `learning`, the `slow` ones too)
 #   ./run.sh bench       build and run the benchmarks; JSON under bench/results/<machine>/
 #   ./run.sh build       configure and build only
 # Environment: AERL_BUILD_DIR (default build/), AERL_SANITIZE=1 (ASan+UBSan build in build-asan/),
@@ -15,7 +16,7 @@ packages=(build-essential cmake ninja-build libeigen3-dev libbullet-dev libbox2d
           libtinyxml2-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libbenchmark-dev libgtest-dev)
 
 usage() {
-  sed -n '2,11p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "${BASH_SOURCE[0]}"
 }
 
 install_missing() {
@@ -71,7 +72,11 @@ case "$cmd" in
     ;;
   test)
     build
-    ctest --test-dir "$build_dir" --output-on-failure -j "${AERL_JOBS:-$(nproc)}" -LE learning "$@"
+    ctest --test-dir "$build_dir" --output-on-failure -j "${AERL_JOBS:-$(nproc)}" -LE slow "$@"
+    ;;
+  learning)
+    build
+    ctest --test-dir "$build_dir" --output-on-failure -L learning "$@"
     ;;
   bench)
     build

@@ -27,10 +27,17 @@ target_include_directories(aerl PRIVATE "${PROJECT_BINARY_DIR}/generated")
 target_compile_definitions(aerl PRIVATE AERL_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(aerl PRIVATE aerl_envs aerl_algos CLI11::CLI11 nlohmann_json::nlohmann_json)
 
+# The reporter every benchmark program shares.
+add_library(aerl_bench_report STATIC ratio_reporter.cc)
+target_include_directories(aerl_bench_report PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(aerl_bench_report PUBLIC benchmark::benchmark)
+
 add_executable(bench_envs
   bench_envs.cc
   classic_benchmarks.cc
   env_benchmarks.cc
-  ratio_reporter.cc
 )
-target_link_libraries(bench_envs PRIVATE aerl_envs benchmark::benchmark)
+target_link_libraries(bench_envs PRIVATE aerl_envs aerl_bench_report)
+
+add_executable(bench_nn bench_nn.cc)
+target_link_libraries(bench_nn PRIVATE aerl_algos aerl_bench_report)

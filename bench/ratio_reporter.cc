@@ -4,32 +4,43 @@
 
 namespace aerl::bench {
 
-void RatioReporter::add_ratio(std::string label, std::string numerator, std::string denominator) {
-  ratios_.push_back({std::move(label), std::move(numerator), std::move(denominator)});
+void RatioReporter::add_ratio(std::string label, std::string numerator, std::string denominator, Kind kind) {
+  ratios_.push_back({std::move(label), std::move(numerator), std::move(denominator), kind});
 }
 
 void RatioReporter::ReportRuns(const std::vector<Run>& runs) {
   ConsoleReporter::ReportRuns(runs);
   for (const Run& run : runs) {
-    const auto rate = run.counters.find("items_per_second");
-    if (rate == run.counters.end() || run.error_occurred) continue;
+    if (run.error_occurred) continue;
     // With repetitions the mean aggregate stands for the benchmark; without, its only run.
     const bool is_mean = run.run_type == Run::RT_Aggregate && run.aggregate_name == "mean";
-    if (run.run_type == Run::RT_Iteration || is_mean) rates_[run.run_name.str()] = rate->second;
+    if (run.run_type != Run::RT_Iteration && !is_mean) continue;
+    for (const char* counter : {"items_per_second", "gflops"}) {
+      const auto it = run.counters.find(counter);
+      if (it != run.counters.end()) values_[counter][run.run_name.str()] = it->second;
+    }
   }
+}
+
+const double* RatioReporter::find(const std::string& counter, const std::string& name) const {
+  const auto c = values_.find(counter);
+  if (c == values_.end()) return nullptr;
+  const auto v = c->second.find(name);
+  return v == c->second.end() ? nullptr : &v->second;
 }
 
 void RatioReporter::Finalize() {
   ConsoleReporter::Finalize();
   if (ratios_.empty()) return;
-  std::printf("\n%-44s %14s %14s %10s\n", "cost per item vs baseline (same run)", "items/s",
-              "baseline/s", "cost");
+  std::printf("\n%-48s %14s %14s %10s\n", "ratio to the baseline (same run)", "value", "baseline", "ratio");
   for (const Ratio& r : ratios_) {
-    const auto num = rates_.find(r.numerator);
-    const auto den = rates_.find(r.denominator);
-    if (num == rates_.end() || den == rates_.end()) continue;  // filtered out of this run
-    std::printf("%-44s %14.4g %14.4g %9.3fx\n", r.label.c_str(), num->second, den->second,
-                den->second / num->second);
+    const char* counter = r.kind == Kind::cost ? "items_per_second" : "gflops";
+    const double* num = find(counter, r.numerator);
+    const double* den = find(counter, r.denominator);
+    if (num == nullptr || den == nullptr) continue;  // filtered out of this run
+    const double ratio = r.kind == Kind::cost ? *den / *num : *num / *den;
+    std::printf("%-48s %14.4g %14.4g %9.3f%s\n", r.label.c_str(), *num, *den, ratio,
+                r.kind == Kind::cost ? "x cost" : " of peak");
   }
 }
 

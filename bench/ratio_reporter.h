@@ -9,13 +9,17 @@
 
 namespace aerl::bench {
 
-/// Prints Google Benchmark's usual console table, then one line per declared ratio: the cost
-/// of one item of `numerator` in items of `denominator`, i.e. rate(denominator) /
-/// rate(numerator), both measured in this run (items_per_second).
+/// Prints Google Benchmark's usual console table, then one line per declared ratio between a
+/// benchmark and its baseline, both measured in this run.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
+  /// What a ratio compares.
+  enum class Kind {
+    cost,      ///< Cost of one item relative to the baseline's: its items/s over ours.
+    fraction,  ///< Our `gflops` counter as a fraction of the baseline's (e.g. of sgemm peak).
+  };
   /// Declares the ratio of the benchmark `numerator` to its baseline `denominator`.
-  void add_ratio(std::string label, std::string numerator, std::string denominator);
+  void add_ratio(std::string label, std::string numerator, std::string denominator, Kind kind = Kind::cost);
 
   void ReportRuns(const std::vector<Run>& runs) override;
   void Finalize() override;
@@ -23,9 +27,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
  private:
   struct Ratio {
     std::string label, numerator, denominator;
+    Kind kind;
   };
+  // counter name → benchmark name → value.
+  [[nodiscard]] const double* find(const std::string& counter, const std::string& name) const;
   std::vector<Ratio> ratios_;
-  std::map<std::string, double> rates_;
+  std::map<std::string, std::map<std::string, double>> values_;
 };
 
 }  // namespace aerl::bench

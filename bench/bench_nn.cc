@@ -1,0 +1,154 @@
+// bench_nn: forward and backward passes of the shapes the algorithms use, a whole TD3 update,
+// acting with one observation, and a bare single-threaded sgemm as the peak to compare with.
+// `gflops` counts 2·m·n·k per matrix product.
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "algos/td3.h"
+#include "bench/ratio_reporter.h"
+#include "core/mlp.h"
+#include "core/replay_buffer.h"
+
+namespace {
+
+using aerl::Activation;
+using aerl::Mlp;
+using aerl::MlpSpec;
+using aerl::OutputActivation;
+
+/// A named network shape of the suite.
+struct Shape {
+  const char* name;
+  MlpSpec spec;
+};
+
+const std::vector<Shape>& shapes() {
+  static const std::vector<Shape> all{
+      {"actor_17-256-256-6", {{17, 256, 256, 6}, Activation::relu, OutputActivation::tanh}},
+      {"critic_23-256-256-1", {{23, 256, 256, 1}, Activation::relu, OutputActivation::linear}},
+      {"critic_23-400-300-1", {{23, 400, 300, 1}, Activation::elu, OutputActivation::linear, true}},
+      {"actor_17-128-128-6_ln", {{17, 128, 128, 6}, Activation::tanh, OutputActivation::tanh, true}},
+      {"actor_17-64-64-6", {{17, 64, 64, 6}, Activation::relu, OutputActivation::tanh}},
+  };
+  return all;
+}
+
+aerl::Matrix random_matrix(int rows, int cols, aerl::Rng& rng) {
+  aerl::Matrix m(rows, cols);
+  for (float& v : m.reshaped()) v = static_cast<float>(rng.uniform(-1, 1));
+  return m;
+}
+
+void set_gflops(benchmark::State& state, double flops_per_iteration) {
+  state.counters["gflops"] = benchmark::Counter(flops_per_iteration / 1e9, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void forward(benchmark::State& state, const Shape* shape) {
+  const int batch = static_cast<int>(state.range(0));
+  Mlp net(shape->spec);
+  aerl::Rng rng(1);
+  net.init(rng);
+  const aerl::Matrix x = random_matrix(net.input_size(), batch, rng);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(net.forward(aerl::ConstMatrixMap(x.data(), x.rows(), batch)).data());
+  }
+  state.SetItemsProcessed(state.iterations() * batch);
+  set_gflops(state, net.forward_flops(batch));
+}
+
+void backward(benchmark::State& state, const Shape* shape) {
+  const int batch = static_cast<int>(state.range(0));
+  Mlp net(shape->spec);
+  aerl::Rng rng(2);
+  net.init(rng);
+  const aerl::Matrix x = random_matrix(net.input_size(), batch, rng);
+  const aerl::Matrix dy = random_matrix(net.output_size(), batch, rng);
+  std::vector<float> grads(net.parameter_count());
+  aerl::Matrix dx(net.input_size(), batch);
+  aerl::MatrixMap dx_map(dx.data(), dx.rows(), batch);
+  net.forward(aerl::ConstMatrixMap(x.data(), x.rows(), batch));
+  for (auto _ : state) {
+    net.backward(aerl::ConstMatrixMap(dy.data(), dy.rows(), batch), grads, &dx_map);
+    benchmark::DoNotOptimize(grads.data());
+  }
+  state.SetItemsProcessed(state.iterations() * batch);
+  set_gflops(state, net.backward_flops(batch, true));
+}
+
+// One observation through the TD3 actor shape: the acting cost inside an episode.
+void BM_ActOne(benchmark::State& state) {
+  Mlp net(shapes()[0].spec);
+  aerl::Rng rng(3);
+  net.init(rng);
+  std::vector<float> obs(17, 0.1f), action(6);
+  for (auto _ : state) {
+    net.forward(obs, action);
+    benchmark::DoNotOptimize(action.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ActOne);
+
+// A whole TD3 update as its reference makes it: twin 256-256 critics and targets, the actor and
+// targets every second update, batch 256, observation 17, action 6.
+void BM_Td3Update(benchmark::State& state) {
+  const int obs = 17, act = 6;
+  aerl::Td3Config config;
+  config.base.buffer_size = 100'000;
+  aerl::Td3 td3(obs, act, config, aerl::Rng(4));
+  aerl::ReplayBuffer buffer(100'000, obs, act);
+  aerl::Rng rng(5);
+  std::vector<float> s(obs), a(act), s2(obs);
+  for (int i = 0; i < 100'000; ++i) {
+    for (float& v : s) v = static_cast<float>(rng.uniform(-1, 1));
+    for (float& v : a) v = static_cast<float>(rng.uniform(-1, 1));
+    for (float& v : s2) v = static_cast<float>(rng.uniform(-1, 1));
+    buffer.add(s, a, static_cast<float>(rng.normal()), s2, false);
+  }
+  double flops = 0.0;
+  for (auto _ : state) {
+    td3.update(buffer);
+    flops += td3.last_update_flops();
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["gflops"] = benchmark::Counter(flops / 1e9, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Td3Update)->Unit(benchmark::kMillisecond);
+
+// The bare single-threaded sgemm (Eigen, the same build flags) of the TD3 update's largest
+// products: 256 × 256 by 256 × 256.
+void BM_SgemmPeak(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  aerl::Rng rng(6);
+  const aerl::Matrix a = random_matrix(n, n, rng), b = random_matrix(n, n, rng);
+  aerl::Matrix c(n, n);
+  for (auto _ : state) {
+    c.noalias() = a * b;
+    benchmark::DoNotOptimize(c.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+  set_gflops(state, 2.0 * n * n * n);
+}
+BENCHMARK(BM_SgemmPeak)->Arg(256)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  for (const Shape& shape : shapes()) {
+    for (auto [kind, fn] : {std::pair{"BM_Forward/", &forward}, std::pair{"BM_Backward/", &backward}}) {
+      auto* b = benchmark::RegisterBenchmark((kind + std::string(shape.name)).c_str(), fn, &shape);
+      b->Arg(1)->Arg(100)->Arg(256);
+    }
+  }
+  aerl::bench::RatioReporter reporter;
+  reporter.add_ratio("TD3 update gflops / sgemm 256 gflops", "BM_Td3Update", "BM_SgemmPeak/256",
+                     aerl::bench::RatioReporter::Kind::fraction);
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}
