@@ -1,8 +1,11 @@
 # aerl_algos: the learning algorithms (DDPG, TD3, ERL, AERL); they name no environment.
 add_library(aerl_algos
   actor_critic.cc
+  aerl.cc
   config_fields.cc
   ddpg.cc
+  erl.cc
+  evolution.cc
   off_policy.cc
   presets.cc
   td3.cc

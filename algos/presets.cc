@@ -28,9 +28,14 @@ void apply_preset(const std::filesystem::path& file, const std::string& env_id, 
   if (!root.IsMap()) throw std::invalid_argument("preset file '" + name + "' must be a map with defaults and envs");
   for (const auto& item : root) {
     const std::string key = item.first.as<std::string>();
-    if (key != "defaults" && key != "envs") {
-      throw std::invalid_argument("preset file '" + name + "': unknown section '" + key + "'; expected defaults, envs");
+    if (key != "base" && key != "defaults" && key != "envs") {
+      throw std::invalid_argument("preset file '" + name + "': unknown section '" + key + "'; expected base, defaults, envs");
     }
+  }
+  if (const YAML::Node base = root["base"]) {
+    const auto base_file = file.parent_path() / (base.as<std::string>() + ".yml");
+    if (std::filesystem::equivalent(base_file, file)) throw std::invalid_argument("preset file '" + name + "' names itself as base");
+    apply_preset(base_file, env_id, fields);
   }
   apply_section(root["defaults"], name + ": defaults", fields);
   const YAML::Node envs = root["envs"];

@@ -1,12 +1,15 @@
 # aerl_core: engine- and algorithm-agnostic machinery.
 add_library(aerl_core
   adam.cc
+  adaptive_mutation.cc
   atomic_file.cc
   checkpoint.cc
+  early_termination.cc
   env.cc
   mlp.cc
   mlp_policy.cc
   policy.cc
+  population.cc
   replay_buffer.cc
   rng.cc
   rollout.cc

@@ -31,7 +31,9 @@ void RunLog::Table::append(const std::vector<double>& values) {
   for (std::size_t i = 0; i < values.size(); ++i) {
     // Integers print as integers, other values with full double precision.
     const double v = values[i];
-    if (std::isfinite(v) && v == std::round(v) && std::abs(v) < 1e15) {
+    if (std::isnan(v)) {
+      cell[0] = '\0';  // no value
+    } else if (std::isfinite(v) && v == std::round(v) && std::abs(v) < 1e15) {
       std::snprintf(cell, sizeof cell, "%.0f", v);
     } else {
       std::snprintf(cell, sizeof cell, "%.10g", v);

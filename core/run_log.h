@@ -21,7 +21,8 @@ class RunLog {
   /// whole, atomically, on each row.
   class Table {
    public:
-    /// Appends one row (as many values as columns) and rewrites the file.
+    /// Appends one row (as many values as columns; NaN is written as an empty cell, "no value")
+    /// and rewrites the file.
     void append(const std::vector<double>& values);
     /// Rows appended so far.
     [[nodiscard]] std::size_t rows() const { return rows_; }

@@ -17,8 +17,9 @@ function(aerl_add_test name)
 endfunction()
 
 aerl_add_test(core_test
-  SOURCES core/adam_test.cc core/checkpoint_test.cc core/env_test.cc core/mlp_policy_test.cc
-          core/policy_test.cc core/replay_buffer_test.cc core/rng_test.cc core/rollout_test.cc
+  SOURCES core/adam_test.cc core/adaptive_mutation_test.cc core/checkpoint_test.cc
+          core/early_termination_test.cc core/env_test.cc core/mlp_policy_test.cc core/policy_test.cc
+          core/population_test.cc core/replay_buffer_test.cc core/rng_test.cc core/rollout_test.cc
           core/spaces_test.cc
   LIBS aerl_core)
 # Apart, because it replaces the global operator new to count allocations.
@@ -28,7 +29,7 @@ aerl_add_test(envs_test
           envs/registry_test.cc
   LIBS aerl_envs)
 aerl_add_test(algos_test
-  SOURCES algos/actor_critic_test.cc algos/presets_test.cc algos/trainer_test.cc
+  SOURCES algos/actor_critic_test.cc algos/aerl_test.cc algos/presets_test.cc algos/trainer_test.cc
   LIBS aerl_algos aerl_envs)
 aerl_add_test(learning_test SOURCES algos/learning_test.cc LIBS aerl_algos aerl_envs LABELS learning)
 aerl_add_test(cli_test SOURCES bench/cli_test.cc LIBS nlohmann_json::nlohmann_json)

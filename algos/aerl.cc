@@ -1,0 +1,110 @@
+#include "algos/aerl.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace aerl {
+
+void AerlConfig::validate() const {
+  population.validate();
+  auto fail = [](const char* field, double value, const char* expected) {
+    throw std::invalid_argument(std::string(field) + " is " + std::to_string(value) + ", expected " + expected);
+  };
+  if (population.elites() >= population.population_size) {
+    fail("elite_fraction", population.elite_fraction, "to leave at least one non-elite");
+  }
+  if (stagnation_k < 0) fail("stagnation_k", stagnation_k, "≥ 0");
+  if (min_steps < 0) fail("min_steps", min_steps, "≥ 0");
+  if (!(sigma_init > 0)) fail("sigma_init", sigma_init, "> 0");
+  if (!(sigma_upper_init >= sigma_init)) fail("sigma_upper_init", sigma_upper_init, "≥ sigma_init");
+  if (!(sigma_lower_init >= 0 && sigma_lower_init <= sigma_init)) fail("sigma_lower_init", sigma_lower_init, "in [0, sigma_init]");
+  if (!(poor_fraction >= 0)) fail("poor_fraction", poor_fraction, "≥ 0");
+}
+
+ConfigFields AerlConfig::fields() {
+  return {config_field("population_size", population.population_size),
+          config_field("elite_fraction", population.elite_fraction),
+          config_field("stagnation_k", stagnation_k),
+          config_field("min_steps", min_steps),
+          config_field("early_termination", early_termination),
+          config_field("rl_early_termination", rl_early_termination),
+          config_field("rl_exploration", rl_exploration),
+          config_field("adaptive_sigma", adaptive_sigma),
+          config_field("sigma_init", sigma_init),
+          config_field("sigma_upper_init", sigma_upper_init),
+          config_field("sigma_lower_init", sigma_lower_init),
+          config_field("poor_fraction", poor_fraction)};
+}
+
+AerlAlgorithm::AerlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const AerlConfig& config, Rng rng)
+    : EvolutionaryAlgorithm(std::move(learner), env, config.population, rng),
+      config_(config),
+      strength_{config.sigma_init, config.sigma_upper_init, config.sigma_lower_init} {
+  config_.validate();
+}
+
+long AerlAlgorithm::run_generation() {
+  // Line 5: Algorithm 1 — adapt σ from the last generation's `increase`, then mutate.
+  std::optional<bool> used;
+  if (config_.adaptive_sigma && generations_ > 0) {
+    update_strength(strength_, increase_);
+    used = increase_;
+  }
+  const std::vector<int> ranked = rank_population(population_);
+  const int n_elites = config_.population.elites();
+  elites_.assign(ranked.begin(), ranked.begin() + n_elites);
+  for (std::size_t k = n_elites; k < ranked.size(); ++k) {
+    const Individual& elite = population_[elites_[(k - n_elites) % n_elites]];
+    Individual& child = population_[ranked[k]];
+    mutate_gaussian(elite.actor.parameters(), child.actor.parameters(), strength_.sigma, rng_);
+    child.evaluated = false;
+  }
+
+  // Lines 6–7: evaluate every individual with Algorithm 2.
+  const EarlyTerminationRule rule{config_.early_termination, config_.min_steps};
+  long steps = 0;
+  for (std::size_t i = 0; i < population_.size(); ++i) steps += evaluate_individual(static_cast<int>(i), rule).steps;
+
+  // Line 8: increase unless every new individual is poor next to the best elite.
+  double best_elite = -std::numeric_limits<double>::infinity();
+  for (int e : elites_) best_elite = std::max(best_elite, population_[e].fitness);
+  const double poor_below = best_elite - config_.poor_fraction * std::abs(best_elite);
+  increase_ = false;
+  for (std::size_t k = n_elites; k < ranked.size(); ++k) {
+    const Individual& child = population_[ranked[k]];
+    if (!child.stopped && child.fitness >= poor_below) increase_ = true;
+  }
+
+  // Line 9: select the elites by the new fitness (ranking happens where they are used).
+  log_generation(strength_, used);
+  ++generations_;
+  return steps;
+}
+
+long AerlAlgorithm::iterate() {
+  // Line 3: evaluate the RL actor.
+  const EarlyTerminationRule rl_rule{config_.early_termination && config_.rl_early_termination, config_.min_steps};
+  const Evaluation rl = evaluate_rl(config_.rl_exploration, rl_rule);
+  long steps = rl.steps;
+  if (!rl.stopped && rl.fitness > best_rl_) {
+    best_rl_ = rl.fitness;
+    stagnant_ = 0;
+  } else {
+    ++stagnant_;
+  }
+
+  // Line 4: the EA only when the RL actor made no progress in its last K evaluations.
+  if (stagnant_ >= config_.stagnation_k) steps += run_generation();
+
+  // Lines 10–11: the RL actor replaces the worst individual when it beats the best one.
+  const int best = rank_population(population_).front();
+  const bool beats = !population_[best].evaluated || population_[best].stopped || rl.fitness > population_[best].fitness;
+  if (!rl.stopped && beats) copy_rl_into(rank_population(population_).back(), rl.fitness);
+
+  // Line 12: one gradient update per environment step of this pass.
+  gradient_steps(steps);
+  return steps;
+}
+
+}  // namespace aerl

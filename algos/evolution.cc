@@ -1,0 +1,138 @@
+#include "algos/evolution.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace aerl {
+namespace {
+// Stream of each individual's initial weights: kPopulationStream + index.
+constexpr std::uint64_t kPopulationStream = 0x9090;
+constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+}  // namespace
+
+void PopulationConfig::validate() const {
+  if (population_size < 1) {
+    throw std::invalid_argument("population_size is " + std::to_string(population_size) + ", expected ≥ 1");
+  }
+  if (!(elite_fraction >= 0 && elite_fraction < 1)) {
+    throw std::invalid_argument("elite_fraction is " + std::to_string(elite_fraction) + ", expected in [0, 1)");
+  }
+}
+
+int PopulationConfig::elites() const {
+  return std::max(1, static_cast<int>(std::lround(elite_fraction * population_size)));
+}
+
+EvolutionaryAlgorithm::EvolutionaryAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, PopulationConfig config,
+                                             Rng rng)
+    : learner_(std::move(learner)),
+      env_(env),
+      population_config_(config),
+      rng_(rng),
+      replay_(static_cast<std::size_t>(learner_->base_config().buffer_size),
+              static_cast<int>(env.spec().observation_space.size()), static_cast<int>(env.spec().action_space.size())),
+      staging_(static_cast<std::size_t>(env.spec().max_episode_steps), replay_.obs_dim(), replay_.act_dim()) {
+  population_config_.validate();
+  for (int i = 0; i < config.population_size; ++i) {
+    Individual individual{Mlp(learner_->actor().spec())};
+    Rng init(rng_.next_u64(), kPopulationStream + static_cast<std::uint64_t>(i));
+    individual.actor.init(init, learner_->base_config().final_layer_scale);
+    population_.push_back(std::move(individual));
+  }
+}
+
+const Mlp& EvolutionaryAlgorithm::evaluation_actor() const {
+  const int best = rank_population(population_).front();
+  return population_[best].evaluated ? population_[best].actor : learner_->actor();
+}
+
+Evaluation EvolutionaryAlgorithm::evaluate_rl(bool explore, const EarlyTerminationRule& rule) {
+  ActorCritic& learner = *learner_;
+  learner.start_episode();
+  const Actor act = explore ? Actor([&](auto obs, auto a) { learner.explore(obs, a); })
+                            : Actor([&](auto obs, auto a) { learner.act(obs, a); });
+  const Evaluation e = evaluate_with_early_termination(env_, rng_.next_u64(), act, rule, average_, staging_, replay_);
+  rl_steps_ += e.steps;
+  ++episodes_;
+  if (e.stopped) {
+    ++evals_stopped_;
+    steps_discarded_ += e.steps;
+  }
+  last_rl_fitness_ = e.fitness;
+  return e;
+}
+
+Evaluation EvolutionaryAlgorithm::evaluate_individual(int i, const EarlyTerminationRule& rule) {
+  Mlp& actor = population_[i].actor;
+  const Actor act = [&](auto obs, auto a) { actor.forward(obs, a); };
+  const Evaluation e = evaluate_with_early_termination(env_, rng_.next_u64(), act, rule, average_, staging_, replay_);
+  population_[i].fitness = e.fitness;
+  population_[i].evaluated = true;
+  population_[i].stopped = e.stopped;
+  pop_steps_ += e.steps;
+  ++episodes_;
+  if (e.stopped) {
+    ++evals_stopped_;
+    steps_discarded_ += e.steps;
+    pop_steps_saved_ += env_.spec().max_episode_steps - e.steps;
+  }
+  return e;
+}
+
+void EvolutionaryAlgorithm::gradient_steps(long n) {
+  if (rl_steps_ + pop_steps_ < learner_->base_config().learning_starts || replay_.size() == 0) return;
+  for (long k = 0; k < n; ++k) learner_->update(replay_);
+}
+
+void EvolutionaryAlgorithm::copy_rl_into(int i, std::optional<double> fitness) {
+  hard_copy(population_[i].actor, learner_->actor());
+  population_[i].fitness = fitness.value_or(-std::numeric_limits<double>::infinity());
+  population_[i].evaluated = fitness.has_value();
+  population_[i].stopped = false;
+}
+
+std::vector<std::string> EvolutionaryAlgorithm::generation_log_columns() {
+  return {"generation", "steps", "sigma", "sigma_upper", "sigma_lower", "increase"};
+}
+
+void EvolutionaryAlgorithm::log_generation(const MutationStrength& s, std::optional<bool> increase) {
+  if (!generation_log_) return;
+  generation_log_({static_cast<double>(generations_), static_cast<double>(rl_steps_ + pop_steps_), s.sigma, s.upper,
+                   s.lower, increase ? (*increase ? 1.0 : 0.0) : kNone});
+}
+
+std::vector<std::string> EvolutionaryAlgorithm::log_columns() const {
+  return {"sigma",    "sigma_upper", "sigma_lower",   "pop_best",        "pop_mean",    "rl_steps",
+          "pop_steps", "evals_stopped", "steps_discarded", "pop_steps_saved", "generations", "rl_fitness",
+          "updates"};
+}
+
+std::vector<double> EvolutionaryAlgorithm::log_values() const {
+  // Best and mean fitness of the individuals whose last evaluation finished.
+  double best = kNone, sum = 0.0;
+  int finished = 0;
+  for (const Individual& x : population_) {
+    if (!x.evaluated || x.stopped) continue;
+    best = finished == 0 ? x.fitness : std::max(best, x.fitness);
+    sum += x.fitness;
+    ++finished;
+  }
+  const auto s = strength();
+  return {s ? s->sigma : kNone,
+          s ? s->upper : kNone,
+          s ? s->lower : kNone,
+          best,
+          finished > 0 ? sum / finished : kNone,
+          static_cast<double>(rl_steps_),
+          static_cast<double>(pop_steps_),
+          static_cast<double>(evals_stopped_),
+          static_cast<double>(steps_discarded_),
+          static_cast<double>(pop_steps_saved_),
+          static_cast<double>(generations_),
+          last_rl_fitness_,
+          static_cast<double>(learner_->updates())};
+}
+
+}  // namespace aerl

@@ -1,0 +1,56 @@
+#include "core/early_termination.h"
+
+#include "core/mlp_policy.h"
+
+namespace aerl {
+
+void StepAverage::add(int t, double cumulative) {
+  if (t > static_cast<int>(count_.size())) {
+    mean_.resize(t, 0.0);
+    count_.resize(t, 0);
+  }
+  const long n = ++count_[t - 1];
+  mean_[t - 1] += (cumulative - mean_[t - 1]) / static_cast<double>(n);
+}
+
+Evaluation evaluate_with_early_termination(Env& env, std::uint64_t seed, const Actor& actor,
+                                           const EarlyTerminationRule& rule, StepAverage& avg,
+                                           ReplayBuffer& staging, ReplayBuffer& replay) {
+  const EnvSpec& spec = env.spec();
+  std::vector<float> obs(spec.observation_space.size()), next(obs.size());
+  std::vector<float> action(spec.action_space.size()), env_action(action.size());
+
+  // Lines 1–2: fitness 0, empty Q, reset.
+  Evaluation result;
+  staging.clear();
+  env.reset(seed, obs);
+  for (;;) {
+    // Lines 4–7: act, step, accumulate, stage the transition.
+    actor(obs, action);
+    env_action = action;
+    scale_to_box(spec.action_space, env_action);
+    const StepResult r = env.step(env_action, next);
+    const int t = static_cast<int>(++result.steps);
+    result.fitness += r.reward;
+    if (r.truncation == Truncation::non_finite) {
+      result.unstable = true;
+    } else {
+      staging.add(obs, action, static_cast<float>(r.reward), next, r.terminated);
+    }
+    // Lines 8–10: early termination once t > m.
+    if (rule.enabled && t > rule.min_steps && avg.has(t) && result.fitness < avg.at(t)) {
+      result.stopped = true;
+      return result;
+    }
+    // Line 13: update avg.
+    avg.add(t, result.fitness);
+    // Lines 11–12: a finished episode's experience goes to R.
+    if (r.terminated || r.truncated) {
+      replay.append(staging);
+      return result;
+    }
+    obs.swap(next);
+  }
+}
+
+}  // namespace aerl

@@ -1,0 +1,60 @@
+#pragma once
+/// @file AERL's evaluation with early termination (Algorithm 2 of the paper).
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "core/env.h"
+#include "core/replay_buffer.h"
+
+namespace aerl {
+
+/// Algorithm 2's `avg`: for each step index t ≥ 1, the running mean of the cumulative reward at
+/// t over every evaluation that reached t (one reading of "the average cumulative reward of
+/// each step"). An index no evaluation has reached has no average, and nothing stops there.
+class StepAverage {
+ public:
+  /// Adds the cumulative reward `cumulative` reached at step `t` (≥ 1) to that index's mean.
+  void add(int t, double cumulative);
+  /// Whether some evaluation reached step `t`.
+  [[nodiscard]] bool has(int t) const { return t >= 1 && t <= static_cast<int>(count_.size()) && count_[t - 1] > 0; }
+  /// The mean cumulative reward at step `t` (requires has(t)).
+  [[nodiscard]] double at(int t) const { return mean_[t - 1]; }
+  /// How many evaluations reached step `t`.
+  [[nodiscard]] long count(int t) const { return has(t) ? count_[t - 1] : 0; }
+
+ private:
+  std::vector<double> mean_;
+  std::vector<long> count_;
+};
+
+/// When Algorithm 2 may stop an evaluation.
+struct EarlyTerminationRule {
+  bool enabled = true;  ///< Off: every evaluation runs to its end and all its experience is kept.
+  int min_steps = 50;   ///< m: no stop at t ≤ m (Section 4.3 gives m per env).
+};
+
+/// The outcome of one evaluation.
+struct Evaluation {
+  double fitness = 0.0;  ///< Return over the steps taken (partial when stopped).
+  long steps = 0;        ///< Environment steps taken.
+  bool stopped = false;  ///< Ended by early termination; its transitions were discarded.
+  bool unstable = false; ///< Ended by a non-finite simulation state.
+};
+
+/// Writes an action in normalised units ([-1, 1] per element) for an observation.
+using Actor = std::function<void(std::span<const float> observation, std::span<float> action)>;
+
+/// Algorithm 2: runs one episode of `actor` from `seed`, staging each transition (in normalised
+/// action units, done = terminated) in `staging` (the temporary buffer Q, cleared first). Once
+/// t > m, the episode stops as soon as the cumulative reward is below avg_t; a stopped episode's
+/// transitions are discarded, a finished one's are appended to `replay` (R). `avg` is updated
+/// after every step that did not stop the episode (line 13 follows the break of line 10). A
+/// transition with a non-finite next state is not staged, and its episode counts as finished.
+Evaluation evaluate_with_early_termination(Env& env, std::uint64_t seed, const Actor& actor,
+                                           const EarlyTerminationRule& rule, StepAverage& avg,
+                                           ReplayBuffer& staging, ReplayBuffer& replay);
+
+}  // namespace aerl

@@ -1,0 +1,28 @@
+#pragma once
+/// @file A population of actors with their last fitness, and how they rank.
+
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "core/mlp.h"
+
+namespace aerl {
+
+/// One member of an evolutionary population.
+struct Individual {
+  Mlp actor;                 ///< Its policy network (normalised action units).
+  double fitness = -std::numeric_limits<double>::infinity();  ///< Last evaluation's return.
+  bool evaluated = false;    ///< Evaluated since it last changed.
+  bool stopped = false;      ///< Its last evaluation was stopped early (fitness is partial).
+};
+
+/// True when `a` ranks above `b`: a finished evaluation ranks above a stopped one whatever the
+/// returns (a stopped return is partial, not a fitness), an evaluated individual above an
+/// unevaluated one; within a class, the higher fitness wins.
+bool ranks_above(const Individual& a, const Individual& b);
+
+/// Indices of `population`, best first by ranks_above (ties keep index order).
+std::vector<int> rank_population(std::span<const Individual> population);
+
+}  // namespace aerl

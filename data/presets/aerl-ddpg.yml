@@ -1,0 +1,51 @@
+# AERL(DDPG): adaptive mutation (Algorithm 1) and evaluation with early termination
+# (Algorithm 2) around the DDPG learner (Algorithm 3). Learner settings as in ddpg.yml;
+# AERL's own from Section 4.3, and our readings where the paper is silent:
+#   stagnation_k 10 (K); min_steps m = 100 for Ant, LunarLander, BipedalWalker, 200 for Swimmer, 50
+#   otherwise; no early termination for Hopper, Walker2d, MountainCarContinuous and Pendulum.
+#   Population 10 with ERL's elite fractions; sigma starts at 0.1 with u = 1, l = 0 and is first
+#   adapted after the first evaluated generation; a child is "poor" when it was stopped or its
+#   fitness < f_e - 0.5 |f_e| (sign-safe "half of the elites' fitness"); the RL actor's
+#   evaluation uses its exploration noise, feeds avg and may be stopped; one gradient update per
+#   environment step of each iteration; random start steps are not used (learning_starts only).
+base: ddpg
+
+defaults:
+  population_size: 10
+  elite_fraction: 0.1
+  stagnation_k: 10
+  min_steps: 50
+  early_termination: true
+  rl_early_termination: true
+  rl_exploration: true
+  adaptive_sigma: true
+  sigma_init: 0.1
+  sigma_upper_init: 1.0
+  sigma_lower_init: 0.0
+  poor_fraction: 0.5
+
+envs:
+  # Section 4.3: no early termination on these.
+  Pendulum-v1:
+    early_termination: false
+  MountainCarContinuous-v0:
+    early_termination: false
+  HopperBulletEnv-v0:
+    early_termination: false
+    elite_fraction: 0.3
+  Walker2DBulletEnv-v0:
+    early_termination: false
+    elite_fraction: 0.2
+  # m = 100 (Section 4.3).
+  AntBulletEnv-v0:
+    min_steps: 100
+    elite_fraction: 0.3
+  LunarLanderContinuous-v3:
+    min_steps: 100
+  BipedalWalker-v3:
+    min_steps: 100
+  BipedalWalkerHardcore-v3:
+    min_steps: 100
+  # m = 200 (Section 4.3).
+  SwimmerBulletEnv-v0:
+    min_steps: 200

@@ -1,0 +1,224 @@
+// AERL's scheduling (Algorithm 3) with a scripted learner, its ablations, and ERL's operators.
+
+#include "algos/aerl.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "algos/ddpg.h"
+#include "algos/erl.h"
+#include "algos/td3.h"
+#include "envs/classic/pendulum.h"
+
+namespace aerl {
+namespace {
+
+// Reward = the action each step, 10 steps per episode: fitness = 10 · action.
+class ActionRewardEnv final : public Env {
+ public:
+  ActionRewardEnv()
+      : Env(std::make_shared<const EnvSpec>(EnvSpec{.id = "ActionReward-v0",
+                                                    .engine = "test",
+                                                    .observation_space = Box::uniform(1, -1, 1),
+                                                    .action_space = Box::uniform(1, -1, 1),
+                                                    .max_episode_steps = 10})) {}
+
+ protected:
+  void do_reset(std::uint64_t, std::span<float> obs) override { obs[0] = 0.0f; }
+  TaskStep do_step(std::span<const float> action, std::span<float> obs) override {
+    obs[0] = 0.0f;
+    return {action[0], false};
+  }
+};
+
+// A learner whose actor outputs a scripted constant: the i-th RL evaluation acts with
+// schedule[min(i, end)]; exploration is the same constant, updates only count.
+class ScriptedLearner final : public ActorCritic {
+ public:
+  explicit ScriptedLearner(std::vector<float> schedule)
+      : ActorCritic(1, 1, config(), 1, Rng(0)), schedule_(std::move(schedule)) {}
+  static ActorCriticConfig config() {
+    ActorCriticConfig c;
+    c.actor_hidden = c.critic_hidden = {2};
+    c.buffer_size = 1000;
+    c.batch_size = 1;
+    c.learning_starts = 1;
+    return c;
+  }
+  void start_episode() override {
+    const float a = schedule_[std::min(episode_++, schedule_.size() - 1)];
+    auto out = actor().layer(actor().layer_count() - 1);
+    out.weight.setZero();
+    out.bias.setConstant(std::atanh(a));
+  }
+  void explore(std::span<const float> obs, std::span<float> action) override { act(obs, action); }
+  void update(const ReplayBuffer&) override { ++updates_; }
+
+ private:
+  std::vector<float> schedule_;
+  std::size_t episode_ = 0;
+};
+
+AerlConfig config(int k) {
+  AerlConfig c;
+  c.population.population_size = 4;
+  c.population.elite_fraction = 0.25;
+  c.stagnation_k = k;
+  c.min_steps = 2;
+  return c;
+}
+
+TEST(AerlTest, EvolutionRunsOnlyAfterKStagnantEvaluations) {
+  // RL fitness 1, 2, 3 (progress), then 3, 3, 3, ... (no progress): with K = 2 the EA first
+  // runs at the 5th iteration (2 stagnant evaluations after the best), then every iteration.
+  ActionRewardEnv env;
+  AerlAlgorithm aerl(std::make_unique<ScriptedLearner>(std::vector<float>{0.1f, 0.2f, 0.3f, 0.3f}), env, config(2),
+                     Rng(1));
+  std::vector<long> generations, steps;
+  for (int i = 0; i < 7; ++i) {
+    steps.push_back(aerl.iterate());
+    generations.push_back(aerl.generations());
+  }
+  EXPECT_EQ(generations, (std::vector<long>{0, 0, 0, 0, 1, 2, 3}));
+  // Iterations without the EA take one RL episode (10 steps); with it, 4 more episodes at most.
+  EXPECT_EQ(steps[0], 10);
+  EXPECT_EQ(steps[3], 10);
+  EXPECT_GT(steps[4], 10);
+  // One gradient update per environment step.
+  long total = 0;
+  for (long s : steps) total += s;
+  EXPECT_EQ(aerl.learner().updates(), total);
+  EXPECT_EQ(aerl.rl_steps() + aerl.pop_steps(), total);
+}
+
+TEST(AerlTest, RlActorIsCopiedInWhenItBeatsThePopulation) {
+  ActionRewardEnv env;
+  AerlAlgorithm aerl(std::make_unique<ScriptedLearner>(std::vector<float>{0.5f}), env, config(100), Rng(2));
+  aerl.iterate();
+  // The population was never evaluated; the finished RL evaluation (5.0) takes a slot.
+  int copies = 0;
+  const auto rl = aerl.learner().actor().parameters();
+  for (const Individual& x : aerl.population()) {
+    if (!x.evaluated) continue;
+    ++copies;
+    EXPECT_NEAR(x.fitness, 5.0, 1e-5);
+    EXPECT_TRUE(std::equal(rl.begin(), rl.end(), x.actor.parameters().begin()));
+  }
+  EXPECT_EQ(copies, 1);
+  EXPECT_EQ(&aerl.evaluation_actor(), &aerl.population()[rank_population(aerl.population()).front()].actor);
+}
+
+TEST(AerlTest, FixedSigmaAblationNeverAdapts) {
+  ActionRewardEnv env;
+  AerlConfig c = config(0);
+  c.adaptive_sigma = false;
+  AerlAlgorithm aerl(std::make_unique<ScriptedLearner>(std::vector<float>{0.1f}), env, c, Rng(3));
+  for (int i = 0; i < 5; ++i) aerl.iterate();
+  EXPECT_EQ(aerl.generations(), 5);
+  EXPECT_DOUBLE_EQ(aerl.mutation_strength().sigma, 0.1);
+}
+
+TEST(AerlTest, AdaptiveSigmaFollowsAlgorithmOne) {
+  ActionRewardEnv env;
+  AerlAlgorithm aerl(std::make_unique<ScriptedLearner>(std::vector<float>{0.1f}), env, config(0), Rng(4));
+  std::vector<std::vector<double>> rows;
+  aerl.set_generation_log([&](const std::vector<double>& row) { rows.push_back(row); });
+  for (int i = 0; i < 6; ++i) aerl.iterate();
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_EQ(rows[0][2], 0.1);
+  EXPECT_TRUE(std::isnan(rows[0][5])) << "the first generation uses the initial σ";
+  // Each later row is Algorithm 1 applied to the previous one with the logged flag.
+  for (std::size_t g = 1; g < rows.size(); ++g) {
+    MutationStrength s{rows[g - 1][2], rows[g - 1][3], rows[g - 1][4]};
+    update_strength(s, rows[g][5] == 1.0);
+    EXPECT_DOUBLE_EQ(rows[g][2], s.sigma) << g;
+    EXPECT_DOUBLE_EQ(rows[g][3], s.upper) << g;
+    EXPECT_DOUBLE_EQ(rows[g][4], s.lower) << g;
+  }
+}
+
+TEST(AerlTest, WithoutEarlyTerminationEveryExperienceIsStored) {
+  for (const bool et : {true, false}) {
+    Pendulum env;
+    Td3Config td3;
+    td3.base.actor_hidden = td3.base.critic_hidden = {8};
+    td3.base.learning_starts = 1'000'000;  // no updates: only the bookkeeping matters here
+    AerlConfig c = config(0);
+    c.early_termination = et;
+    c.min_steps = 20;
+    AerlAlgorithm aerl(std::make_unique<Td3>(3, 1, td3, Rng(5)), env, c, Rng(6));
+    long steps = 0;
+    for (int i = 0; i < 6; ++i) steps += aerl.iterate();
+    EXPECT_EQ(aerl.replay().size() + aerl.steps_discarded(), static_cast<std::size_t>(steps));
+    if (et) {
+      EXPECT_GT(aerl.evals_stopped(), 0) << "random actors on Pendulum fall below the running average";
+    } else {
+      EXPECT_EQ(aerl.evals_stopped(), 0);
+      EXPECT_EQ(aerl.replay().size(), static_cast<std::size_t>(steps));
+    }
+  }
+}
+
+TEST(AerlTest, SameSeedSameRun) {
+  auto run = [] {
+    Pendulum env;
+    Td3Config td3;
+    td3.base.actor_hidden = td3.base.critic_hidden = {16};
+    td3.base.batch_size = 32;
+    td3.base.learning_starts = 200;
+    AerlAlgorithm aerl(std::make_unique<Td3>(3, 1, td3, Rng(7)), env, config(1), Rng(8));
+    std::vector<double> values;
+    for (int i = 0; i < 4; ++i) {
+      aerl.iterate();
+      for (double v : aerl.log_values()) values.push_back(v);
+    }
+    return values;
+  };
+  const auto a = run(), b = run();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (std::isnan(a[i])) {
+      EXPECT_TRUE(std::isnan(b[i]));
+    } else {
+      EXPECT_EQ(a[i], b[i]) << i;
+    }
+  }
+}
+
+TEST(ErlTest, ElitesSurviveUnchangedAndMutationLeavesBiases) {
+  ActionRewardEnv env;
+  ErlConfig c;
+  c.population.population_size = 5;
+  c.population.elite_fraction = 0.2;
+  c.sync_period = 1000;
+  DdpgConfig ddpg;
+  ddpg.base.actor_hidden = ddpg.base.critic_hidden = {4};
+  ddpg.base.learning_starts = 1'000'000;
+  ErlAlgorithm erl(std::make_unique<Ddpg>(1, 1, ddpg, Rng(9)), env, c, Rng(10));
+  std::vector<std::vector<float>> before;
+  for (const Individual& x : erl.population()) before.emplace_back(x.actor.parameters().begin(), x.actor.parameters().end());
+  erl.iterate();
+  const int elite = rank_population(erl.population()).front();
+  const auto& elite_params = erl.population()[elite].actor.parameters();
+  EXPECT_TRUE(std::equal(elite_params.begin(), elite_params.end(), before[elite].begin()));
+  // Every non-elite's biases are some old individual's biases (mutation touches weights only).
+  for (int i = 0; i < 5; ++i) {
+    if (i == elite) continue;
+    Mlp& actor = const_cast<Mlp&>(erl.population()[i].actor);
+    const auto bias = actor.layer(0).bias;
+    bool found = false;
+    for (const auto& old : before) {
+      Mlp probe(actor.spec());
+      std::copy(old.begin(), old.end(), probe.parameters().begin());
+      found = found || probe.layer(0).bias == bias;
+    }
+    EXPECT_TRUE(found) << i;
+  }
+  EXPECT_EQ(erl.evals_stopped(), 0);
+  EXPECT_EQ(erl.replay().size(), static_cast<std::size_t>(erl.rl_steps() + erl.pop_steps()));
+}
+
+}  // namespace
+}  // namespace aerl
