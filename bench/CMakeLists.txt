@@ -41,3 +41,6 @@ target_link_libraries(bench_envs PRIVATE aerl_envs aerl_bench_report)
 
 add_executable(bench_nn bench_nn.cc)
 target_link_libraries(bench_nn PRIVATE aerl_algos aerl_bench_report)
+
+add_executable(bench_train bench_train.cc)
+target_link_libraries(bench_train PRIVATE aerl_algos aerl_envs aerl_bench_report)

@@ -34,8 +34,8 @@ envs:
     random_steps: 1000
     learning_starts: 1000
     eval_every: 1000
-  # Sparse reward: wide exploration noise, as rl-baselines3-zoo's MountainCarContinuous settings.
+  # Sparse reward, two inputs: small networks for speed; exploration as the reference's, so that
+  # this is the TD3 the paper's sparse-reward comparison is about.
   MountainCarContinuous-v0:
-    exploration_noise: 0.5
-    random_steps: 10000
-    learning_starts: 10000
+    actor_hidden: [64, 64]
+    critic_hidden: [64, 64]

@@ -1,6 +1,7 @@
 // The `aerl` program as a user runs it: exit codes, one-line errors, JSON and the trace file.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -31,8 +32,9 @@ std::string slurp(const fs::path& path) {
 class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("aerl_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    // Unique per process: several checkouts may run their tests at once.
+    dir_ = fs::temp_directory_path() / ("aerl_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
