@@ -3,6 +3,9 @@
 #include <array>
 #include <stdexcept>
 
+#include "envs/box2d/bipedal_walker.h"
+#include "envs/box2d/heuristics.h"
+#include "envs/box2d/lunar_lander.h"
 #include "envs/classic/mountain_car_continuous.h"
 #include "envs/classic/pendulum.h"
 
@@ -14,10 +17,25 @@ std::unique_ptr<Env> make() {
   return std::make_unique<E>();
 }
 
+template <class P>
+std::unique_ptr<Policy> make_policy() {
+  return std::make_unique<P>();
+}
+
+std::unique_ptr<Env> make_bipedal_walker_hardcore() {
+  return std::make_unique<BipedalWalker>(/*hardcore=*/true);
+}
+
 const std::array kEntries = {
     EnvEntry{"Pendulum-v1", &Pendulum::make_spec, &make<Pendulum>},
     EnvEntry{"MountainCarContinuous-v0", &MountainCarContinuous::make_spec,
              &make<MountainCarContinuous>},
+    EnvEntry{"LunarLanderContinuous-v3", &LunarLander::make_spec, &make<LunarLander>,
+             &make_policy<LunarLanderHeuristic>},
+    EnvEntry{"BipedalWalker-v3", &BipedalWalker::make_spec, &make<BipedalWalker>,
+             &make_policy<BipedalWalkerHeuristic>},
+    EnvEntry{"BipedalWalkerHardcore-v3", &BipedalWalker::make_hardcore_spec,
+             &make_bipedal_walker_hardcore, &make_policy<BipedalWalkerHeuristic>},
 };
 
 std::string known_ids() {

@@ -1,0 +1,274 @@
+#include "envs/box2d/bipedal_walker_sim.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "envs/box2d/box2d_v23.h"
+
+namespace aerl::box2d {
+namespace {
+
+// Gymnasium's HULL_POLY in pixels.
+constexpr std::array<std::array<double, 2>, 5> kHullPoly = {
+    {{-30, 9}, {6, 9}, {34, 1}, {34, -8}, {-30, -8}}};
+
+constexpr std::uint16_t kTerrainCategory = 0x0001;
+constexpr std::uint16_t kWalkerCategory = 0x0020;
+
+b2Vec2 vec(double x, double y) { return {static_cast<float>(x), static_cast<float>(y)}; }
+
+// NumPy's sign: -1, 0 or +1.
+double sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+
+// NumPy's integers(lo, hi): uniform on {lo, ..., hi - 1}.
+int integers(Rng& rng, int lo, int hi) {
+  return lo + static_cast<int>(rng.uniform() * (hi - lo));
+}
+
+// Closest hit of terrain fixtures (category bit 1) along one ray.
+class LidarCallback final : public b2RayCastCallback {
+ public:
+  float fraction = 1.0f;
+  float ReportFixture(b2Fixture* fixture, const b2Vec2& /*point*/, const b2Vec2& /*normal*/,
+                      float f) override {
+    if ((fixture->GetFilterData().categoryBits & kTerrainCategory) == 0) return -1.0f;
+    fraction = f;
+    return f;
+  }
+};
+
+}  // namespace
+
+BipedalWalkerSim::BipedalWalkerSim() : listener_(*this) {}
+
+BipedalWalkerSim::~BipedalWalkerSim() = default;
+
+void BipedalWalkerSim::ContactListener::BeginContact(b2Contact* contact) {
+  const b2Body* a = contact->GetFixtureA()->GetBody();
+  const b2Body* b = contact->GetFixtureB()->GetBody();
+  if (a == sim_.hull_ || b == sim_.hull_) sim_.game_over_ = true;
+  for (int leg = 0; leg < 2; ++leg) {
+    const b2Body* lower = sim_.legs_[2 * leg + 1];
+    if (a == lower || b == lower) sim_.ground_contact_[leg] = true;
+  }
+}
+
+void BipedalWalkerSim::ContactListener::EndContact(b2Contact* contact) {
+  const b2Body* a = contact->GetFixtureA()->GetBody();
+  const b2Body* b = contact->GetFixtureB()->GetBody();
+  for (int leg = 0; leg < 2; ++leg) {
+    const b2Body* lower = sim_.legs_[2 * leg + 1];
+    if (a == lower || b == lower) sim_.ground_contact_[leg] = false;
+  }
+}
+
+void BipedalWalkerSim::reset(Rng& rng, bool hardcore) {
+  // A new world every episode: body and proxy order never depend on earlier episodes.
+  world_.reset();
+  hull_ = nullptr;
+  legs_ = {};
+  joints_ = {};
+  ground_contact_ = {};
+  game_over_ = false;
+  world_ = std::make_unique<b2World>(b2Vec2(0.0f, -10.0f));
+  world_->SetContactListener(&listener_);
+  generate_terrain(rng, hardcore);
+  build_walker(rng);
+}
+
+void BipedalWalkerSim::add_terrain_polygon(std::span<const b2Vec2> vertices) {
+  b2BodyDef body_def;
+  b2Body* body = world_->CreateBody(&body_def);
+  b2PolygonShape shape;
+  shape.Set(vertices.data(), static_cast<int32>(vertices.size()));
+  b2FixtureDef def = fixture_def_v23();
+  def.shape = &shape;
+  def.friction = static_cast<float>(kFriction);
+  body->CreateFixture(&def);
+}
+
+void BipedalWalkerSim::generate_terrain(Rng& rng, bool hardcore) {
+  enum State { kGrass, kStump, kStairs, kPit, kStates };
+  constexpr double kStep = kTerrainStep;
+  int state = kGrass;
+  double velocity = 0.0;
+  double y = kTerrainHeight;
+  int counter = kTerrainStartpad;
+  bool oneshot = false;
+  int stair_steps = 0, stair_width = 0, stair_height = 0;
+  double original_y = 0.0;
+  std::vector<double> xs, ys;
+  xs.reserve(kTerrainLength);
+  ys.reserve(kTerrainLength);
+
+  for (int i = 0; i < kTerrainLength; ++i) {
+    const double x = i * kStep;
+    xs.push_back(x);
+    if (state == kGrass && !oneshot) {
+      // Grass: a damped random walk around the mean height.
+      velocity = 0.8 * velocity + 0.01 * sign(kTerrainHeight - y);
+      if (i > kTerrainStartpad) velocity += rng.uniform(-1.0, 1.0) / kScale;
+      y += velocity;
+    } else if (state == kPit && oneshot) {
+      // Pit: two walls 4 steps deep, `counter` steps apart.
+      counter = integers(rng, 3, 5);
+      const std::array<b2Vec2, 4> wall = {vec(x, y), vec(x + kStep, y),
+                                          vec(x + kStep, y - 4 * kStep), vec(x, y - 4 * kStep)};
+      add_terrain_polygon(wall);
+      const double shift = kStep * counter;
+      const std::array<b2Vec2, 4> far_wall = {
+          vec(x + shift, y), vec(x + kStep + shift, y), vec(x + kStep + shift, y - 4 * kStep),
+          vec(x + shift, y - 4 * kStep)};
+      add_terrain_polygon(far_wall);
+      counter += 2;
+      original_y = y;
+    } else if (state == kPit && !oneshot) {
+      y = original_y;
+      if (counter > 1) y -= 4 * kStep;
+    } else if (state == kStump && oneshot) {
+      // Stump: a square of 1 or 2 steps on the ground.
+      counter = integers(rng, 1, 3);
+      const double side = counter * kStep;
+      const std::array<b2Vec2, 4> stump = {vec(x, y), vec(x + side, y), vec(x + side, y + side),
+                                           vec(x, y + side)};
+      add_terrain_polygon(stump);
+    } else if (state == kStairs && oneshot) {
+      // Stairs: 3 or 4 steps of 4 terrain steps each, up or down by one step.
+      stair_height = rng.uniform() > 0.5 ? 1 : -1;
+      stair_width = integers(rng, 4, 5);
+      stair_steps = integers(rng, 3, 5);
+      original_y = y;
+      for (int s = 0; s < stair_steps; ++s) {
+        const double x0 = x + (s * stair_width) * kStep;
+        const double x1 = x + ((1 + s) * stair_width) * kStep;
+        const double top = y + (s * stair_height) * kStep;
+        const double bottom = y + (-1 + s * stair_height) * kStep;
+        const std::array<b2Vec2, 4> stair = {vec(x0, top), vec(x1, top), vec(x1, bottom),
+                                             vec(x0, bottom)};
+        add_terrain_polygon(stair);
+      }
+      counter = stair_steps * stair_width;
+    } else if (state == kStairs && !oneshot) {
+      const int s = stair_steps * stair_width - counter - stair_height;
+      const double n = static_cast<double>(s) / stair_width;
+      y = original_y + (n * stair_height) * kStep;
+    }
+    oneshot = false;
+    ys.push_back(y);
+    // Each stretch ends with one flat "oneshot" step before the next grass or obstacle.
+    if (--counter == 0) {
+      counter = integers(rng, kTerrainGrass / 2, kTerrainGrass);
+      state = state == kGrass && hardcore ? integers(rng, 1, kStates) : kGrass;
+      oneshot = true;
+    }
+  }
+
+  // The ground line: one static body per edge, as Gymnasium builds it.
+  terrain_.clear();
+  for (int i = 0; i < kTerrainLength; ++i) terrain_.push_back(vec(xs[i], ys[i]));
+  for (int i = 0; i + 1 < kTerrainLength; ++i) {
+    b2BodyDef body_def;
+    b2Body* body = world_->CreateBody(&body_def);
+    b2EdgeShape edge;
+    edge.SetTwoSided(terrain_[i], terrain_[i + 1]);
+    b2FixtureDef def = fixture_def_v23();
+    def.shape = &edge;
+    def.friction = static_cast<float>(kFriction);
+    def.filter.categoryBits = kTerrainCategory;
+    body->CreateFixture(&def);
+  }
+}
+
+void BipedalWalkerSim::build_walker(Rng& rng) {
+  const double init_x = kTerrainStep * kTerrainStartpad / 2;
+  const double init_y = kTerrainHeight + 2 * kLegH;
+
+  b2BodyDef hull_def;
+  hull_def.type = b2_dynamicBody;
+  hull_def.position = vec(init_x, init_y);
+  hull_ = world_->CreateBody(&hull_def);
+  std::array<b2Vec2, kHullPoly.size()> vertices;
+  for (std::size_t k = 0; k < kHullPoly.size(); ++k) {
+    vertices[k] = vec(kHullPoly[k][0] / kScale, kHullPoly[k][1] / kScale);
+  }
+  b2PolygonShape hull_shape;
+  hull_shape.Set(vertices.data(), static_cast<int32>(vertices.size()));
+  b2FixtureDef hull_fixture = fixture_def_v23();
+  hull_fixture.shape = &hull_shape;
+  hull_fixture.density = 5.0f;
+  hull_fixture.friction = 0.1f;
+  hull_fixture.restitution = 0.0f;
+  hull_fixture.filter.categoryBits = kWalkerCategory;
+  hull_fixture.filter.maskBits = kTerrainCategory;
+  hull_->CreateFixture(&hull_fixture);
+  hull_->ApplyForceToCenter(vec(rng.uniform(-kInitialRandom, kInitialRandom), 0.0), true);
+
+  // A leg segment of half-width `half_w`, density 1, friction at the default 0.2.
+  const auto add_segment = [&](double y, double angle, double half_w) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position = vec(init_x, y);
+    def.angle = static_cast<float>(angle);
+    b2Body* body = world_->CreateBody(&def);
+    b2PolygonShape box;
+    box.SetAsBox(static_cast<float>(half_w), static_cast<float>(kLegH / 2));
+    b2FixtureDef fixture = fixture_def_v23();
+    fixture.shape = &box;
+    fixture.density = 1.0f;
+    fixture.restitution = 0.0f;
+    fixture.filter.categoryBits = kWalkerCategory;
+    fixture.filter.maskBits = kTerrainCategory;
+    body->CreateFixture(&fixture);
+    return body;
+  };
+  const auto add_joint = [&](b2Body* a, b2Body* b, double anchor_a_y, double speed, double lower,
+                             double upper) {
+    b2RevoluteJointDef def;
+    def.bodyA = a;
+    def.bodyB = b;
+    def.localAnchorA = vec(0.0, anchor_a_y);
+    def.localAnchorB = vec(0.0, kLegH / 2);
+    def.enableMotor = true;
+    def.enableLimit = true;
+    def.maxMotorTorque = static_cast<float>(kMotorsTorque);
+    def.motorSpeed = static_cast<float>(speed);
+    def.lowerAngle = static_cast<float>(lower);
+    def.upperAngle = static_cast<float>(upper);
+    return static_cast<b2RevoluteJoint*>(world_->CreateJoint(&def));
+  };
+  for (int k = 0; k < 2; ++k) {
+    const double i = k == 0 ? -1.0 : 1.0;
+    b2Body* upper = add_segment(init_y - kLegH / 2 - kLegDown, i * 0.05, kLegW / 2);
+    joints_[2 * k] = add_joint(hull_, upper, kLegDown, i, -0.8, 1.1);
+    b2Body* lower = add_segment(init_y - kLegH * 3 / 2 - kLegDown, i * 0.05, 0.8 * kLegW / 2);
+    joints_[2 * k + 1] = add_joint(upper, lower, -kLegH / 2, 1.0, -1.6, -0.1);
+    legs_[2 * k] = upper;
+    legs_[2 * k + 1] = lower;
+  }
+}
+
+void BipedalWalkerSim::set_motors(std::span<const float> action) {
+  for (int j = 0; j < 4; ++j) {
+    b2RevoluteJoint& joint = *joints_[j];
+    // 2.3's motor setters woke both bodies every time; 2.4.1's only when the value changes.
+    wake_like_v23(*joint.GetBodyA());
+    wake_like_v23(*joint.GetBodyB());
+    const double speed = j % 2 == 0 ? kSpeedHip : kSpeedKnee;
+    joint.SetMotorSpeed(static_cast<float>(speed * sign(action[j])));
+    const double magnitude = std::clamp(std::abs(static_cast<double>(action[j])), 0.0, 1.0);
+    joint.SetMaxMotorTorque(static_cast<float>(kMotorsTorque * magnitude));
+  }
+}
+
+void BipedalWalkerSim::lidar(std::span<float> fractions) const {
+  const b2Vec2 p1 = hull_->GetPosition();
+  for (int i = 0; i < kLidarRays; ++i) {
+    const double a = 1.5 * i / 10.0;
+    const b2Vec2 p2 = vec(p1.x + std::sin(a) * kLidarRange, p1.y - std::cos(a) * kLidarRange);
+    LidarCallback callback;
+    world_->RayCast(&callback, p1, p2);
+    fractions[i] = callback.fraction;
+  }
+}
+
+}  // namespace aerl::box2d
