@@ -20,3 +20,8 @@ aerl_add_test(envs_test
 aerl_add_test(cli_test SOURCES bench/cli_test.cc LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>")
 add_dependencies(cli_test aerl)
+aerl_add_test(box2d_test
+  SOURCES envs/box2d/bipedal_walker_sim_test.cc envs/box2d/bipedal_walker_test.cc
+          envs/box2d/heuristics_test.cc envs/box2d/lunar_lander_sim_test.cc
+          envs/box2d/lunar_lander_test.cc
+  LIBS aerl_envs)

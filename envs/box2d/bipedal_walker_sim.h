@@ -62,6 +62,8 @@ class BipedalWalkerSim {
 
   /// The hull body (valid after reset).
   [[nodiscard]] const b2Body& hull() const { return *hull_; }
+  /// Leg segment i: upper 0, lower 0, upper 1, lower 1 (valid after reset); joint i drives it.
+  [[nodiscard]] const b2Body& leg(int i) const { return *legs_[i]; }
   /// Joint i: hip 0, knee 0, hip 1, knee 1 (valid after reset).
   [[nodiscard]] const b2RevoluteJoint& joint(int i) const { return *joints_[i]; }
   /// Whether lower leg `leg` (0 or 1) touches the ground, as Gymnasium tracks it: set by any
