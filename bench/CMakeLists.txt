@@ -11,6 +11,7 @@ target_link_libraries(aerl PRIVATE aerl_envs aerl_algos CLI11::CLI11 nlohmann_js
 
 add_executable(bench_envs
   bench_envs.cc
+  box2d_benchmarks.cc
   classic_benchmarks.cc
   env_benchmarks.cc
   ratio_reporter.cc

@@ -29,4 +29,8 @@ void register_env_benchmarks();
 /// Pendulum and MountainCar: their bare equations as baselines, with ratios.
 void register_classic_benchmarks(RatioReporter& reporter);
 
+/// The Box2D tasks: heuristic-policy runs, and the bare b2World::Step of the same scene as the
+/// baseline of their random-action runs, with ratios.
+void register_box2d_benchmarks(RatioReporter& reporter);
+
 }  // namespace aerl::bench
