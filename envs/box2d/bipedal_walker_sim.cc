@@ -25,18 +25,6 @@ int integers(Rng& rng, int lo, int hi) {
   return lo + static_cast<int>(rng.uniform() * (hi - lo));
 }
 
-// Closest hit of terrain fixtures (category bit 1) along one ray.
-class LidarCallback final : public b2RayCastCallback {
- public:
-  float fraction = 1.0f;
-  float ReportFixture(b2Fixture* fixture, const b2Vec2& /*point*/, const b2Vec2& /*normal*/,
-                      float f) override {
-    if ((fixture->GetFilterData().categoryBits & kTerrainCategory) == 0) return -1.0f;
-    fraction = f;
-    return f;
-  }
-};
-
 }  // namespace
 
 BipedalWalkerSim::BipedalWalkerSim() : listener_(*this) {}
@@ -73,7 +61,24 @@ void BipedalWalkerSim::reset(Rng& rng, bool hardcore) {
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, -10.0f));
   world_->SetContactListener(&listener_);
   generate_terrain(rng, hardcore);
+  index_lidar_targets();
   build_walker(rng);
+}
+
+void BipedalWalkerSim::index_lidar_targets() {
+  lidar_targets_.clear();
+  lidar_target_width_ = 0.0f;
+  for (const b2Body* b = world_->GetBodyList(); b != nullptr; b = b->GetNext()) {
+    for (const b2Fixture* f = b->GetFixtureList(); f != nullptr; f = f->GetNext()) {
+      if ((f->GetFilterData().categoryBits & kTerrainCategory) == 0) continue;
+      b2AABB box;
+      f->GetShape()->ComputeAABB(&box, b->GetTransform(), 0);
+      lidar_targets_.push_back({box.lowerBound.x, box.upperBound.x, f});
+      lidar_target_width_ = std::max(lidar_target_width_, box.upperBound.x - box.lowerBound.x);
+    }
+  }
+  std::sort(lidar_targets_.begin(), lidar_targets_.end(),
+            [](const LidarTarget& a, const LidarTarget& b) { return a.min_x < b.min_x; });
 }
 
 void BipedalWalkerSim::add_terrain_polygon(std::span<const b2Vec2> vertices) {
@@ -261,13 +266,28 @@ void BipedalWalkerSim::set_motors(std::span<const float> action) {
 }
 
 void BipedalWalkerSim::lidar(std::span<float> fractions) const {
+  // Slack on x bounds, far above float rounding of the hit point.
+  constexpr float kSlack = 0.01f;
   const b2Vec2 p1 = hull_->GetPosition();
+  // Targets that end left of the hull cannot be hit: every ray heads right or straight down.
+  const auto first = std::lower_bound(
+      lidar_targets_.begin(), lidar_targets_.end(), p1.x - lidar_target_width_ - kSlack,
+      [](const LidarTarget& t, float x) { return t.min_x < x; });
   for (int i = 0; i < kLidarRays; ++i) {
     const double a = 1.5 * i / 10.0;
-    const b2Vec2 p2 = vec(p1.x + std::sin(a) * kLidarRange, p1.y - std::cos(a) * kLidarRange);
-    LidarCallback callback;
-    world_->RayCast(&callback, p1, p2);
-    fractions[i] = callback.fraction;
+    b2RayCastInput input;
+    input.p1 = p1;
+    input.p2 = vec(p1.x + std::sin(a) * kLidarRange, p1.y - std::cos(a) * kLidarRange);
+    input.maxFraction = 1.0f;
+    const float dx = input.p2.x - p1.x;
+    // As b2World::RayCast with Gymnasium's callback: each hit clips the ray, the last is closest.
+    for (auto t = first; t != lidar_targets_.end(); ++t) {
+      if (t->min_x > p1.x + input.maxFraction * dx + kSlack) break;
+      if (t->max_x < p1.x - kSlack) continue;
+      b2RayCastOutput output;
+      if (t->fixture->RayCast(&output, input, 0)) input.maxFraction = output.fraction;
+    }
+    fractions[i] = input.maxFraction;
   }
 }
 

@@ -57,7 +57,9 @@ class BipedalWalkerSim {
   void step() { world_->Step(kDt, kVelocityIterations, kPositionIterations); }
 
   /// Casts the 10 lidar rays from the hull and writes each closest terrain hit as a fraction
-  /// of the range (1 when nothing is hit) into `fractions` (10 elements).
+  /// of the range (1 when nothing is hit) into `fractions` (10 elements). Same result as
+  /// b2World::RayCast keeping the closest fixture of category bit 1, as Gymnasium does, but
+  /// tests only the terrain fixtures the ray can reach, in order along x.
   void lidar(std::span<float> fractions) const;
 
   /// The hull body (valid after reset).
@@ -89,13 +91,22 @@ class BipedalWalkerSim {
     BipedalWalkerSim& sim_;
   };
 
+  // A terrain fixture and its x extent, for the lidar.
+  struct LidarTarget {
+    float min_x, max_x;
+    const b2Fixture* fixture;
+  };
+
   void generate_terrain(Rng& rng, bool hardcore);
   void add_terrain_polygon(std::span<const b2Vec2> vertices);
+  void index_lidar_targets();
   void build_walker(Rng& rng);
 
   ContactListener listener_;
   std::unique_ptr<b2World> world_;  // owns every body and joint; destroyed before listener_
   std::vector<b2Vec2> terrain_;
+  std::vector<LidarTarget> lidar_targets_;  // every terrain fixture, sorted by min_x
+  float lidar_target_width_ = 0.0f;         // the widest target's extent
   b2Body* hull_ = nullptr;
   std::array<b2Body*, 4> legs_{};  // upper 0, lower 0, upper 1, lower 1
   std::array<b2RevoluteJoint*, 4> joints_{};

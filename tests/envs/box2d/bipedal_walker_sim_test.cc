@@ -141,6 +141,49 @@ TEST(BipedalWalkerSimTest, LidarMeasuresTheGroundBelowTheHull) {
   }
 }
 
+// Gymnasium's lidar callback on b2World::RayCast: terrain only, each hit clips the ray.
+class ReferenceLidar final : public b2RayCastCallback {
+ public:
+  float fraction = 1.0f;
+  float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&, float f) override {
+    if ((fixture->GetFilterData().categoryBits & 1) == 0) return -1.0f;
+    fraction = f;
+    return f;
+  }
+};
+
+TEST(BipedalWalkerSimTest, LidarEqualsTheWorldRayCastOnEveryTerrain) {
+  Sim sim;
+  std::vector<float> fractions(10);
+  int hits = 0;
+  for (const bool hardcore : {false, true}) {
+    for (std::uint64_t seed = 0; seed < 4; ++seed) {
+      Rng rng(seed);
+      sim.reset(rng, hardcore);
+      Rng actions(seed + 50);
+      for (int t = 0; t < 300 && !sim.game_over(); ++t) {
+        std::vector<float> a(4);
+        for (float& v : a) v = static_cast<float>(actions.uniform(-1.0, 1.0));
+        a[0] = a[2] = 0.8f;  // keep it moving forward over the obstacles
+        sim.set_motors(a);
+        sim.step();
+        sim.lidar(fractions);
+        const b2Vec2 p1 = sim.hull().GetPosition();
+        for (int i = 0; i < 10; ++i) {
+          const double angle = 1.5 * i / 10.0;
+          const b2Vec2 p2(static_cast<float>(p1.x + std::sin(angle) * Sim::kLidarRange),
+                          static_cast<float>(p1.y - std::cos(angle) * Sim::kLidarRange));
+          ReferenceLidar reference;
+          sim.world().RayCast(&reference, p1, p2);
+          ASSERT_EQ(fractions[i], reference.fraction) << hardcore << " " << seed << " " << t;
+          hits += reference.fraction < 1.0f;
+        }
+      }
+    }
+  }
+  EXPECT_GT(hits, 1000);
+}
+
 TEST(BipedalWalkerSimTest, SettingMotorsWakesASleepingWalkerAsBox2D23Did) {
   Sim sim;
   Rng rng(0);
