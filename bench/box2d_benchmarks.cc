@@ -44,7 +44,8 @@ void env_heuristic(benchmark::State& state, const EnvEntry* entry) {
 // and the world is rebuilt as the env does, so that the scene goes through exactly the same
 // states; no observation, reward, lidar or framework checks.
 template <class Sim, class Reset, class Apply, class Ended>
-void bare_step(benchmark::State& state, const EnvSpec& spec, Reset reset, Apply apply, Ended ended) {
+void bare_step(benchmark::State& state, const EnvSpec& spec, Reset reset, Apply apply,
+               Ended ended) {
   const std::size_t n = spec.action_space.size();
   const std::vector<float> actions = random_actions(spec.action_space);
   Sim sim;
@@ -123,18 +124,21 @@ void register_box2d_benchmarks(RatioReporter& reporter) {
                                  &entry);
   }
   const auto lander = find_env("LunarLanderContinuous-v3").spec();
-  benchmark::RegisterBenchmark("BM_BareStep/LunarLanderContinuous-v3", [lander](benchmark::State& s) {
-    bare_step<LunarLanderSim>(s, *lander, lander_reset, lander_apply, lander_ended);
-  });
+  benchmark::RegisterBenchmark(
+      "BM_BareStep/LunarLanderContinuous-v3", [lander](benchmark::State& s) {
+        bare_step<LunarLanderSim>(s, *lander, lander_reset, lander_apply, lander_ended);
+      });
   const auto walker = find_env("BipedalWalker-v3").spec();
   benchmark::RegisterBenchmark("BM_BareStep/BipedalWalker-v3", [walker](benchmark::State& s) {
     bare_step<BipedalWalkerSim>(s, *walker, walker_reset<false>, walker_apply, walker_ended);
   });
   const auto hardcore = find_env("BipedalWalkerHardcore-v3").spec();
-  benchmark::RegisterBenchmark("BM_BareStep/BipedalWalkerHardcore-v3", [hardcore](benchmark::State& s) {
-    bare_step<BipedalWalkerSim>(s, *hardcore, walker_reset<true>, walker_apply, walker_ended);
-  });
-  for (const std::string id : {"LunarLanderContinuous-v3", "BipedalWalker-v3", "BipedalWalkerHardcore-v3"}) {
+  benchmark::RegisterBenchmark(
+      "BM_BareStep/BipedalWalkerHardcore-v3", [hardcore](benchmark::State& s) {
+        bare_step<BipedalWalkerSim>(s, *hardcore, walker_reset<true>, walker_apply, walker_ended);
+      });
+  for (const std::string id :
+       {"LunarLanderContinuous-v3", "BipedalWalker-v3", "BipedalWalkerHardcore-v3"}) {
     reporter.add_ratio(id + " env / bare b2World::Step", "BM_Env/" + id + "/random",
                        "BM_BareStep/" + id);
   }

@@ -21,9 +21,7 @@ b2Vec2 vec(double x, double y) { return {static_cast<float>(x), static_cast<floa
 double sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 
 // NumPy's integers(lo, hi): uniform on {lo, ..., hi - 1}.
-int integers(Rng& rng, int lo, int hi) {
-  return lo + static_cast<int>(rng.uniform() * (hi - lo));
-}
+int integers(Rng& rng, int lo, int hi) { return lo + static_cast<int>(rng.uniform() * (hi - lo)); }
 
 }  // namespace
 
@@ -93,9 +91,10 @@ void BipedalWalkerSim::add_terrain_polygon(std::span<const b2Vec2> vertices) {
 }
 
 void BipedalWalkerSim::generate_terrain(Rng& rng, bool hardcore) {
-  enum State { kGrass, kStump, kStairs, kPit, kStates };
+  // Gymnasium's terrain states, numbered as its range(5).
+  enum State { grass, stump, stairs, pit, state_count };
   constexpr double kStep = kTerrainStep;
-  int state = kGrass;
+  int state = grass;
   double velocity = 0.0;
   double y = kTerrainHeight;
   int counter = kTerrainStartpad;
@@ -109,35 +108,35 @@ void BipedalWalkerSim::generate_terrain(Rng& rng, bool hardcore) {
   for (int i = 0; i < kTerrainLength; ++i) {
     const double x = i * kStep;
     xs.push_back(x);
-    if (state == kGrass && !oneshot) {
+    if (state == grass && !oneshot) {
       // Grass: a damped random walk around the mean height.
       velocity = 0.8 * velocity + 0.01 * sign(kTerrainHeight - y);
       if (i > kTerrainStartpad) velocity += rng.uniform(-1.0, 1.0) / kScale;
       y += velocity;
-    } else if (state == kPit && oneshot) {
+    } else if (state == pit && oneshot) {
       // Pit: two walls 4 steps deep, `counter` steps apart.
       counter = integers(rng, 3, 5);
       const std::array<b2Vec2, 4> wall = {vec(x, y), vec(x + kStep, y),
                                           vec(x + kStep, y - 4 * kStep), vec(x, y - 4 * kStep)};
       add_terrain_polygon(wall);
       const double shift = kStep * counter;
-      const std::array<b2Vec2, 4> far_wall = {
-          vec(x + shift, y), vec(x + kStep + shift, y), vec(x + kStep + shift, y - 4 * kStep),
-          vec(x + shift, y - 4 * kStep)};
+      const std::array<b2Vec2, 4> far_wall = {vec(x + shift, y), vec(x + kStep + shift, y),
+                                              vec(x + kStep + shift, y - 4 * kStep),
+                                              vec(x + shift, y - 4 * kStep)};
       add_terrain_polygon(far_wall);
       counter += 2;
       original_y = y;
-    } else if (state == kPit && !oneshot) {
+    } else if (state == pit && !oneshot) {
       y = original_y;
       if (counter > 1) y -= 4 * kStep;
-    } else if (state == kStump && oneshot) {
+    } else if (state == stump && oneshot) {
       // Stump: a square of 1 or 2 steps on the ground.
       counter = integers(rng, 1, 3);
       const double side = counter * kStep;
-      const std::array<b2Vec2, 4> stump = {vec(x, y), vec(x + side, y), vec(x + side, y + side),
-                                           vec(x, y + side)};
-      add_terrain_polygon(stump);
-    } else if (state == kStairs && oneshot) {
+      const std::array<b2Vec2, 4> square = {vec(x, y), vec(x + side, y), vec(x + side, y + side),
+                                            vec(x, y + side)};
+      add_terrain_polygon(square);
+    } else if (state == stairs && oneshot) {
       // Stairs: 3 or 4 steps of 4 terrain steps each, up or down by one step.
       stair_height = rng.uniform() > 0.5 ? 1 : -1;
       stair_width = integers(rng, 4, 5);
@@ -153,7 +152,7 @@ void BipedalWalkerSim::generate_terrain(Rng& rng, bool hardcore) {
         add_terrain_polygon(stair);
       }
       counter = stair_steps * stair_width;
-    } else if (state == kStairs && !oneshot) {
+    } else if (state == stairs && !oneshot) {
       const int s = stair_steps * stair_width - counter - stair_height;
       const double n = static_cast<double>(s) / stair_width;
       y = original_y + (n * stair_height) * kStep;
@@ -163,7 +162,7 @@ void BipedalWalkerSim::generate_terrain(Rng& rng, bool hardcore) {
     // Each stretch ends with one flat "oneshot" step before the next grass or obstacle.
     if (--counter == 0) {
       counter = integers(rng, kTerrainGrass / 2, kTerrainGrass);
-      state = state == kGrass && hardcore ? integers(rng, 1, kStates) : kGrass;
+      state = state == grass && hardcore ? integers(rng, 1, state_count) : grass;
       oneshot = true;
     }
   }
@@ -241,7 +240,7 @@ void BipedalWalkerSim::build_walker(Rng& rng) {
     def.upperAngle = static_cast<float>(upper);
     return static_cast<b2RevoluteJoint*>(world_->CreateJoint(&def));
   };
-  for (int k = 0; k < 2; ++k) {
+  for (std::size_t k = 0; k < 2; ++k) {
     const double i = k == 0 ? -1.0 : 1.0;
     b2Body* upper = add_segment(init_y - kLegH / 2 - kLegDown, i * 0.05, kLegW / 2);
     joints_[2 * k] = add_joint(hull_, upper, kLegDown, i, -0.8, 1.1);
@@ -270,9 +269,9 @@ void BipedalWalkerSim::lidar(std::span<float> fractions) const {
   constexpr float kSlack = 0.01f;
   const b2Vec2 p1 = hull_->GetPosition();
   // Targets that end left of the hull cannot be hit: every ray heads right or straight down.
-  const auto first = std::lower_bound(
-      lidar_targets_.begin(), lidar_targets_.end(), p1.x - lidar_target_width_ - kSlack,
-      [](const LidarTarget& t, float x) { return t.min_x < x; });
+  const auto first = std::lower_bound(lidar_targets_.begin(), lidar_targets_.end(),
+                                      p1.x - lidar_target_width_ - kSlack,
+                                      [](const LidarTarget& t, float x) { return t.min_x < x; });
   for (int i = 0; i < kLidarRays; ++i) {
     const double a = 1.5 * i / 10.0;
     b2RayCastInput input;

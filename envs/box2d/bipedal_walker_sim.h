@@ -17,20 +17,20 @@ namespace aerl::box2d {
 /// Owns the b2World of one BipedalWalker episode; reset() builds a fresh world every time.
 class BipedalWalkerSim {
  public:
-  static constexpr double kFps = 50.0;                ///< Steps per second.
-  static constexpr double kScale = 30.0;              ///< Pixels per metre of Gymnasium's drawing.
-  static constexpr double kMotorsTorque = 80.0;       ///< Maximum motor torque.
-  static constexpr double kSpeedHip = 4.0;            ///< Hip motor speed (rad/s).
-  static constexpr double kSpeedKnee = 6.0;           ///< Knee motor speed (rad/s).
+  static constexpr double kFps = 50.0;           ///< Steps per second.
+  static constexpr double kScale = 30.0;         ///< Pixels per metre of Gymnasium's drawing.
+  static constexpr double kMotorsTorque = 80.0;  ///< Maximum motor torque.
+  static constexpr double kSpeedHip = 4.0;       ///< Hip motor speed (rad/s).
+  static constexpr double kSpeedKnee = 6.0;      ///< Knee motor speed (rad/s).
   static constexpr double kLidarRange = 160.0 / kScale;  ///< Length of a lidar ray (m).
-  static constexpr double kInitialRandom = 5.0;       ///< Bound of the initial push (N).
-  static constexpr double kLegDown = -8.0 / kScale;   ///< Hip anchor below the hull centre (m).
-  static constexpr double kLegW = 8.0 / kScale;       ///< Upper leg width (m).
-  static constexpr double kLegH = 34.0 / kScale;      ///< Leg segment length (m).
-  static constexpr double kViewportW = 600.0;         ///< Gymnasium's viewport width (px).
-  static constexpr double kViewportH = 400.0;         ///< Gymnasium's viewport height (px).
-  static constexpr double kTerrainStep = 14.0 / kScale;   ///< Spacing of terrain points (m).
-  static constexpr int kTerrainLength = 200;          ///< Terrain points.
+  static constexpr double kInitialRandom = 5.0;          ///< Bound of the initial push (N).
+  static constexpr double kLegDown = -8.0 / kScale;      ///< Hip anchor below the hull centre (m).
+  static constexpr double kLegW = 8.0 / kScale;          ///< Upper leg width (m).
+  static constexpr double kLegH = 34.0 / kScale;         ///< Leg segment length (m).
+  static constexpr double kViewportW = 600.0;            ///< Gymnasium's viewport width (px).
+  static constexpr double kViewportH = 400.0;            ///< Gymnasium's viewport height (px).
+  static constexpr double kTerrainStep = 14.0 / kScale;  ///< Spacing of terrain points (m).
+  static constexpr int kTerrainLength = 200;             ///< Terrain points.
   static constexpr double kTerrainHeight = kViewportH / kScale / 4.0;  ///< Mean ground height.
   static constexpr int kTerrainGrass = 10;            ///< Grass stretches last 5 to 9 steps.
   static constexpr int kTerrainStartpad = 20;         ///< Flat steps at the start.
@@ -40,6 +40,7 @@ class BipedalWalkerSim {
   static constexpr int kVelocityIterations = 6 * 30;  ///< Velocity iterations per step.
   static constexpr int kPositionIterations = 2 * 30;  ///< Position iterations per step.
 
+  /// An empty simulator: reset() builds the world.
   BipedalWalkerSim();
   ~BipedalWalkerSim();
   BipedalWalkerSim(const BipedalWalkerSim&) = delete;

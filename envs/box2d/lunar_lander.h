@@ -22,6 +22,7 @@ namespace aerl {
 /// 1000 steps, solved at 200.
 class LunarLander final : public Env {
  public:
+  /// A lander with Gymnasium's defaults (gravity -10, no wind).
   LunarLander();
 
   /// The spec of LunarLanderContinuous-v3.

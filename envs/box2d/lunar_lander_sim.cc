@@ -155,8 +155,7 @@ void LunarLanderSim::fire(const Engines& engines, std::array<double, 2> dispersi
     const double ox = tip_x * along + side_x * dispersion[1];
     const double oy = -tip_y * along - side_y * dispersion[1];
     const double p = kMainEnginePower * engines.main;
-    lander_->ApplyLinearImpulse(vec(-ox * p, -oy * p), vec(position.x + ox, position.y + oy),
-                                true);
+    lander_->ApplyLinearImpulse(vec(-ox * p, -oy * p), vec(position.x + ox, position.y + oy), true);
   }
   if (engines.side > 0.0) {
     const double across = 3.0 * dispersion[1] + engines.side_direction * kSideEngineAway / kScale;

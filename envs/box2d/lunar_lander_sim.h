@@ -14,26 +14,26 @@ namespace aerl::box2d {
 /// Owns the b2World of one LunarLander episode; reset() builds a fresh world every time.
 class LunarLanderSim {
  public:
-  static constexpr double kFps = 50.0;             ///< Steps per second.
-  static constexpr double kScale = 30.0;           ///< Pixels per metre of Gymnasium's drawing.
-  static constexpr double kMainEnginePower = 13.0; ///< Impulse scale of the main engine.
-  static constexpr double kSideEnginePower = 0.6;  ///< Impulse scale of the side engines.
-  static constexpr double kInitialRandom = 1000.0; ///< Bound of the initial push (N).
-  static constexpr double kLegAway = 20.0;         ///< Leg offset from the centre (px).
-  static constexpr double kLegDown = 18.0;         ///< Leg anchor below the centre (px).
-  static constexpr double kLegW = 2.0;             ///< Leg half-width (px).
-  static constexpr double kLegH = 8.0;             ///< Leg half-height (px).
-  static constexpr double kLegSpringTorque = 40.0; ///< Maximum torque of the leg motors.
+  static constexpr double kFps = 50.0;               ///< Steps per second.
+  static constexpr double kScale = 30.0;             ///< Pixels per metre of Gymnasium's drawing.
+  static constexpr double kMainEnginePower = 13.0;   ///< Impulse scale of the main engine.
+  static constexpr double kSideEnginePower = 0.6;    ///< Impulse scale of the side engines.
+  static constexpr double kInitialRandom = 1000.0;   ///< Bound of the initial push (N).
+  static constexpr double kLegAway = 20.0;           ///< Leg offset from the centre (px).
+  static constexpr double kLegDown = 18.0;           ///< Leg anchor below the centre (px).
+  static constexpr double kLegW = 2.0;               ///< Leg half-width (px).
+  static constexpr double kLegH = 8.0;               ///< Leg half-height (px).
+  static constexpr double kLegSpringTorque = 40.0;   ///< Maximum torque of the leg motors.
   static constexpr double kSideEngineHeight = 14.0;  ///< Side engine height above the centre (px).
   static constexpr double kSideEngineAway = 12.0;    ///< Side engine offset (px).
   static constexpr double kMainEngineYLocation = 4.0;  ///< Main engine below the centre (px).
-  static constexpr double kW = 600.0 / kScale;     ///< Width of the scene (m).
-  static constexpr double kH = 400.0 / kScale;     ///< Height of the scene (m).
-  static constexpr int kChunks = 11;               ///< Terrain points.
-  static constexpr double kHelipadY = kH / 4.0;    ///< Height of the helipad (m).
-  static constexpr float kDt = 1.0f / 50.0f;       ///< Time step given to b2World::Step.
-  static constexpr int kVelocityIterations = 6 * 30;  ///< Velocity iterations per step.
-  static constexpr int kPositionIterations = 2 * 30;  ///< Position iterations per step.
+  static constexpr double kW = 600.0 / kScale;         ///< Width of the scene (m).
+  static constexpr double kH = 400.0 / kScale;         ///< Height of the scene (m).
+  static constexpr int kChunks = 11;                   ///< Terrain points.
+  static constexpr double kHelipadY = kH / 4.0;        ///< Height of the helipad (m).
+  static constexpr float kDt = 1.0f / 50.0f;           ///< Time step given to b2World::Step.
+  static constexpr int kVelocityIterations = 6 * 30;   ///< Velocity iterations per step.
+  static constexpr int kPositionIterations = 2 * 30;   ///< Position iterations per step.
 
   /// Engine throttles of one step: main in {0} ∪ [0.5, 1], side in {0} ∪ [0.5, 1] with a
   /// direction of -1 (left engine) or +1 (right engine).
@@ -43,6 +43,7 @@ class LunarLanderSim {
     double side_direction = 0.0;  ///< -1 or +1 when side > 0.
   };
 
+  /// An empty simulator: reset() builds the world.
   LunarLanderSim();
   ~LunarLanderSim();
   LunarLanderSim(const LunarLanderSim&) = delete;

@@ -64,10 +64,14 @@ TEST(BipedalWalkerSimTest, HardcoreTerrainHasStumpsStairsAndPits) {
     sim.reset(rng, true);
     int stumps = 0, stairs = 0, pit_walls = 0, other = 0;
     for (const auto& [w, h] : obstacle_sizes(sim.world())) {
-      if (near(w, h) && (near(w, 1) || near(w, 2))) ++stumps;
-      else if (near(w, 4) && near(h, 1)) ++stairs;
-      else if (near(w, 1) && near(h, 4)) ++pit_walls;
-      else ++other;
+      if (near(w, h) && (near(w, 1) || near(w, 2)))
+        ++stumps;
+      else if (near(w, 4) && near(h, 1))
+        ++stairs;
+      else if (near(w, 1) && near(h, 4))
+        ++pit_walls;
+      else
+        ++other;
     }
     EXPECT_GT(stumps, 0) << seed;
     EXPECT_GE(stairs, 3) << seed;  // a flight has 3 or 4 steps
@@ -115,7 +119,8 @@ TEST(BipedalWalkerSimTest, WalkerHasGymnasiumsBodiesAndJoints) {
     int links = 0;
     for (; edge != nullptr; edge = edge->next) {
       const b2Body* other = edge->other;
-      links += other == (j % 2 == 0 ? &hull : &sim.leg(j - 1)) || (j % 2 == 0 && other == &sim.leg(j + 1));
+      links += other == (j % 2 == 0 ? &hull : &sim.leg(j - 1)) ||
+               (j % 2 == 0 && other == &sim.leg(j + 1));
     }
     EXPECT_EQ(links, j % 2 == 0 ? 2 : 1) << j;
   }
@@ -133,7 +138,8 @@ TEST(BipedalWalkerSimTest, LidarMeasuresTheGroundBelowTheHull) {
   // Ray i leaves at 0.15·i rad from the vertical: a flat ground is height / cos further.
   for (int i = 1; i < 10; ++i) {
     const double along = height / std::cos(0.15 * i);
-    if (along < Sim::kLidarRange && sim.hull().GetPosition().x + along * std::sin(0.15 * i) < 20 * kStep) {
+    if (along < Sim::kLidarRange &&
+        sim.hull().GetPosition().x + along * std::sin(0.15 * i) < 20 * kStep) {
       EXPECT_NEAR(fractions[i], along / Sim::kLidarRange, 1e-4) << i;
     }
     EXPECT_GE(fractions[i], 0.0f);

@@ -49,7 +49,8 @@ TEST(BipedalWalkerTest, ObservationIsGymnasiumsScaledState) {
   for (int leg = 0; leg < 2; ++leg) {
     EXPECT_FLOAT_EQ(obs[4 + 5 * leg], sim.joint(2 * leg).GetJointAngle());
     EXPECT_FLOAT_EQ(obs[5 + 5 * leg], static_cast<float>(sim.joint(2 * leg).GetJointSpeed() / 4.0));
-    EXPECT_FLOAT_EQ(obs[6 + 5 * leg], static_cast<float>(sim.joint(2 * leg + 1).GetJointAngle() + 1.0));
+    EXPECT_FLOAT_EQ(obs[6 + 5 * leg],
+                    static_cast<float>(sim.joint(2 * leg + 1).GetJointAngle() + 1.0));
     EXPECT_FLOAT_EQ(obs[7 + 5 * leg],
                     static_cast<float>(sim.joint(2 * leg + 1).GetJointSpeed() / 6.0));
     EXPECT_EQ(obs[8 + 5 * leg], sim.ground_contact(leg) ? 1.0f : 0.0f);

@@ -110,7 +110,8 @@ TEST(BipedalWalkerHeuristicTest, WalksForwardSteadily) {
 }
 
 TEST(HeuristicRegistryTest, Box2DTasksServeTheirHeuristics) {
-  for (const char* id : {"LunarLanderContinuous-v3", "BipedalWalker-v3", "BipedalWalkerHardcore-v3"}) {
+  for (const char* id :
+       {"LunarLanderContinuous-v3", "BipedalWalker-v3", "BipedalWalkerHardcore-v3"}) {
     EXPECT_NE(make_heuristic(id), nullptr) << id;
   }
 }

@@ -13,7 +13,8 @@ using Sim = LunarLanderSim;
 
 int count_bodies(b2World& world, b2BodyType type) {
   int n = 0;
-  for (const b2Body* b = world.GetBodyList(); b != nullptr; b = b->GetNext()) n += b->GetType() == type;
+  for (const b2Body* b = world.GetBodyList(); b != nullptr; b = b->GetNext())
+    n += b->GetType() == type;
   return n;
 }
 

@@ -23,7 +23,8 @@ TEST(LunarLanderTest, SpecMatchesGymnasium) {
   EXPECT_EQ(spec->max_episode_steps, 1000);
   EXPECT_EQ(spec->reward_threshold, 200.0);
   const float two_pi = static_cast<float>(2 * std::numbers::pi);
-  EXPECT_EQ(spec->observation_space.high, (std::vector<float>{2.5f, 2.5f, 10, 10, two_pi, 10, 1, 1}));
+  EXPECT_EQ(spec->observation_space.high,
+            (std::vector<float>{2.5f, 2.5f, 10, 10, two_pi, 10, 1, 1}));
   EXPECT_EQ(spec->observation_space.low,
             (std::vector<float>{-2.5f, -2.5f, -10, -10, -two_pi, -10, 0, 0}));
   EXPECT_EQ(spec->action_space.size(), 2u);
