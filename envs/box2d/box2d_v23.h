@@ -26,8 +26,9 @@
 ///   hold the limit; the impulses near a limit differ. Not reproducible without replacing the
 ///   joint (2.4.1 has no way to add one).
 /// - Edge-polygon collision: 2.4.1 rewrote b2CollideEdgeAndPolygon (2.3's b2EPCollider is gone).
-///   Two-sided edges without ghost vertices, as Gymnasium's, give the same contact normal on flat
-///   contact; manifolds can differ at edge ends. Not reproducible.
+///   Gymnasium's edges have no ghost vertices, i.e. 2.4.1's two-sided edges (SetTwoSided), but
+///   the contact manifolds of the two algorithms can differ, most at edge ends. Not reproducible.
+/// - Damping: 2.3 scales velocities by 1 - h·c, 2.4.1 by 1 / (1 + h·c); every damping here is 0.
 /// - Rounding-level differences: gravity enters the velocity as invMass·(mass·g) in 2.4.1 and as
 ///   g in 2.3; polygon centroids use the first vertex as reference in 2.4.1 and the origin in
 ///   2.3; the broad phase fattens moving AABBs by 4x the displacement in 2.4.1, 2x in 2.3
