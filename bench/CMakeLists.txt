@@ -34,6 +34,7 @@ target_link_libraries(aerl_bench_report PUBLIC benchmark::benchmark)
 
 add_executable(bench_envs
   bench_envs.cc
+  box2d_benchmarks.cc
   classic_benchmarks.cc
   env_benchmarks.cc
 )
