@@ -2,7 +2,7 @@
 # The AERL suite's wrapper: installs the Debian packages that are missing (only those),
 # configures and builds incrementally, then runs what was asked.
 #
-#   ./run.sh main        the main job (for now: `aerl envs` and a random-policy rollout per env)
+#   ./run.sh main        the main job: `aerl envs`, then AERL(TD3) vs ERL vs TD3 on Pendulum-v1 (a few minutes)
 #   ./run.sh test        build and run the test suite (every test but those labelled `slow`)
 #   ./run.sh learning    only the learning regressions (label `learning`, the `slow` ones too)
 #   ./run.sh bench       build and run the benchmarks; JSON under bench/results/<machine>/
@@ -65,10 +65,11 @@ case "$cmd" in
   main)
     build
     "$build_dir/bench/aerl" envs
-    for id in $("$build_dir/bench/aerl" envs --ids); do
-      echo
-      "$build_dir/bench/aerl" rollout --env "$id" --seed 0 --episodes 3 --policy random "$@"
-    done
+    echo
+    # AERL(TD3) as the paper runs it on Pendulum (no early termination), its early-termination
+    # variant (m = 50), ERL and TD3, with one budget and seed.
+    "$build_dir/bench/aerl" compare --env Pendulum-v1 --steps 30000 --seed 0 \
+      --algos aerl-td3,aerl-td3:early_termination=true,erl,td3 "$@"
     ;;
   test)
     build

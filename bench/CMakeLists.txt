@@ -16,12 +16,14 @@ configure_file(build_info.h.in "${PROJECT_BINARY_DIR}/generated/bench/build_info
 
 add_executable(aerl
   aerl_main.cc
+  compare_command.cc
   envs_command.cc
   policy_factory.cc
   rollout_command.cc
   stop_signal.cc
   trace_csv.cc
   train_command.cc
+  training.cc
 )
 target_include_directories(aerl PRIVATE "${PROJECT_BINARY_DIR}/generated")
 target_compile_definitions(aerl PRIVATE AERL_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   aerl::cli::add_envs_command(app);
   aerl::cli::add_rollout_command(app);
   aerl::cli::add_train_command(app);
+  aerl::cli::add_compare_command(app);
 
   try {
     // CLI11 would report an unknown first word as a missing subcommand; name it instead.

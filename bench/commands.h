@@ -14,4 +14,7 @@ void add_rollout_command(CLI::App& app);
 /// `aerl train`: trains an algorithm on an environment.
 void add_train_command(CLI::App& app);
 
+/// `aerl compare`: trains several algorithms with one budget and seed and tabulates them.
+void add_compare_command(CLI::App& app);
+
 }  // namespace aerl::cli

@@ -5,7 +5,10 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <type_traits>
+#include <variant>
 
+#include "algos/aerl.h"
 #include "algos/ddpg.h"
 #include "algos/off_policy.h"
 #include "algos/presets.h"
@@ -18,23 +21,34 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Trains `algo` (td3 or ddpg) on `env_id` for `steps` with the shipped preset and seed 0;
-// returns the mean return of the final 5-episode evaluation.
-template <class Config, class Learner>
+// Trains `algo` on `env_id` for `steps` with the shipped preset and seed 0 — a TD3 or DDPG
+// learner alone, or inside AERL when `AlgorithmConfig` is AerlConfig — and returns the mean
+// return of the final 5-episode evaluation.
+template <class Config, class Learner, class AlgorithmConfig = std::monostate>
 double train(const std::string& algo, const std::string& env_id, long steps) {
   Config config;
+  AlgorithmConfig algorithm_config;
   TrainerConfig trainer_config;
   ConfigFields fields = config.fields();
+  if constexpr (std::is_same_v<AlgorithmConfig, AerlConfig>) {
+    for (ConfigField& f : algorithm_config.fields()) fields.push_back(std::move(f));
+  }
   for (ConfigField& f : trainer_config.fields()) fields.push_back(std::move(f));
   apply_preset(fs::path(AERL_DATA_DIR) / "presets" / (algo + ".yml"), env_id, fields);
   trainer_config.steps = steps;
   auto env = make_env(env_id), eval_env = make_env(env_id);
   const int obs = static_cast<int>(env->spec().observation_space.size());
   const int act = static_cast<int>(env->spec().action_space.size());
-  OffPolicyAlgorithm algorithm(std::make_unique<Learner>(obs, act, config, Rng(0, 1)), *env, Rng(0, 2));
+  auto learner = std::make_unique<Learner>(obs, act, config, Rng(0, 1));
+  std::unique_ptr<Algorithm> algorithm;
+  if constexpr (std::is_same_v<AlgorithmConfig, AerlConfig>) {
+    algorithm = std::make_unique<AerlAlgorithm>(std::move(learner), *env, algorithm_config, Rng(0, 2));
+  } else {
+    algorithm = std::make_unique<OffPolicyAlgorithm>(std::move(learner), *env, Rng(0, 2));
+  }
   const fs::path dir = fs::temp_directory_path() / ("aerl_learning_" + algo + "_" + env_id);
   const RunLog log(dir);
-  Trainer trainer(trainer_config, algorithm, *eval_env, log, 0);
+  Trainer trainer(trainer_config, *algorithm, *eval_env, log, 0);
   std::atomic<bool> stop{false};
   const TrainResult r = trainer.run(stop, false);
   fs::remove_all(dir);
@@ -49,6 +63,10 @@ TEST(LearningTest, Td3SolvesPendulumIn20kSteps) {
 
 TEST(LearningTest, DdpgLearnsPendulumIn20kSteps) {
   EXPECT_GE((train<DdpgConfig, Ddpg>("ddpg", "Pendulum-v1", 20'000)), -400.0);
+}
+
+TEST(LearningTest, AerlTd3SolvesPendulumIn30kSteps) {
+  EXPECT_GE((train<Td3Config, Td3, AerlConfig>("aerl-td3", "Pendulum-v1", 30'000)), -250.0);
 }
 
 }  // namespace

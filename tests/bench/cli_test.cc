@@ -60,7 +60,7 @@ class CliTest : public ::testing::Test {
 };
 
 TEST_F(CliTest, HelpOnEveryCommand) {
-  for (const std::string args : {"--help", "envs --help", "rollout --help"}) {
+  for (const std::string args : {"--help", "envs --help", "rollout --help", "train --help", "compare --help"}) {
     const Result r = run(args);
     EXPECT_EQ(r.code, 0) << args;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << args << "\n" << r.out;
@@ -171,6 +171,49 @@ TEST_F(CliTest, PendulumTraceIsReproducedByTheReferenceEquations) {
                       std::abs(std::sin(th + v * 0.05) - next[3]), std::abs(v - next[4])});
   }
   EXPECT_LT(worst, 1e-5);
+}
+
+TEST_F(CliTest, TrainWritesACompleteRunThatRolloutReplays) {
+  const std::string out = (dir_ / "run").string();
+  const Result r = run("train --algo td3 --env Pendulum-v1 --steps 400 --eval-every 200 --out " + out +
+                       " --set actor_hidden=[8] --set critic_hidden=[8] --set eval_episodes=1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("final evaluation"), std::string::npos) << r.out;
+  std::ifstream progress(dir_ / "run" / "progress.csv");
+  std::string header;
+  std::getline(progress, header);
+  EXPECT_EQ(header.rfind("steps,episodes,wall_s,fps,eval_mean,eval_std", 0), 0u) << header;
+  const auto config = nlohmann::json::parse(slurp(dir_ / "run" / "config.json"));
+  EXPECT_EQ(config["config"]["actor_hidden"], nlohmann::json::array({8}));
+  EXPECT_EQ(config["config"]["steps"], 400);
+  for (const char* key : {"git_revision", "host", "seed", "libraries"}) EXPECT_TRUE(config.contains(key)) << key;
+  const Result replay = run("rollout --env Pendulum-v1 --episodes 2 --json --policy " + out + "/best.ckpt");
+  ASSERT_EQ(replay.code, 0) << replay.err;
+  EXPECT_EQ(nlohmann::json::parse(replay.out)["episodes"].size(), 2u);
+  // A second run into the same directory is refused unless forced.
+  expect_usage_error("train --algo td3 --env Pendulum-v1 --steps 10 --out " + out, "--force");
+  // A checkpoint of the wrong shape for the env is refused with both shapes.
+  expect_usage_error("rollout --env MountainCarContinuous-v0 --policy " + out + "/best.ckpt", "3 → 1");
+}
+
+TEST_F(CliTest, TrainRefusesBadAlgorithmsKeysAndValues) {
+  const std::string out = " --out " + (dir_ / "bad").string();
+  expect_usage_error("train --algo sac --env Pendulum-v1 --steps 10" + out, "expected td3, ddpg, aerl-td3");
+  expect_usage_error("train --algo td3 --env Pendulum-v1 --steps 10 --set gama=0.9" + out, "unknown key 'gama'");
+  expect_usage_error("train --algo td3 --env Pendulum-v1 --steps 10 --set batch_size=big" + out, "batch_size");
+  expect_usage_error("train --algo td3 --env Pendulum-v1 --steps 10 --set tau=2" + out, "tau");
+  expect_usage_error("train --algo td3 --env Pendulum-v1" + out, "--steps");
+  std::ofstream(dir_ / "junk.ckpt") << "not a checkpoint";
+  expect_usage_error("rollout --env Pendulum-v1 --policy " + (dir_ / "junk.ckpt").string(), "not an AERL checkpoint");
+}
+
+TEST_F(CliTest, CompareTabulatesEveryEntry) {
+  const Result r = run("compare --env Pendulum-v1 --steps 300 --eval-every 300 --out " + (dir_ / "cmp").string() +
+                       " --algos td3:actor_hidden=[8]:critic_hidden=[8]:eval_episodes=1,"
+                       "aerl-td3:actor_hidden=[8]:critic_hidden=[8]:eval_episodes=1:stagnation_k=0:population_size=2:elite_fraction=0.5");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("pop steps saved"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir_ / "cmp" / "aerl-td3_actor_hidden_[8]_critic_hidden_[8]_eval_episodes_1_stagnation_k_0_population_size_2_elite_fraction_0.5" / "sigma.csv"));
 }
 
 }  // namespace

@@ -1,0 +1,90 @@
+// `aerl compare`: trains several algorithms on one env with the same budget and seed, then
+// prints their final scores, wall-clock, environment steps and what early termination saved.
+
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench/commands.h"
+#include "bench/training.h"
+
+namespace aerl::cli {
+namespace {
+
+/// The options of one `aerl compare` call.
+struct CompareOptions {
+  std::string env;
+  long steps = 0;
+  std::uint64_t seed = 0;
+  std::vector<std::string> algos{"aerl-td3", "erl", "td3"};
+  std::string out;
+  long eval_every = 0;
+  std::string presets;
+};
+
+// "name[:key=value[:key=value...]]" → the algorithm name and its overrides.
+TrainOptions entry_options(const CompareOptions& c, const std::string& entry) {
+  TrainOptions o;
+  std::stringstream parts(entry);
+  std::getline(parts, o.algo, ':');
+  for (std::string kv; std::getline(parts, kv, ':');) o.overrides.push_back(kv);
+  o.env = c.env;
+  o.steps = c.steps;
+  o.seed = c.seed;
+  o.eval_every = c.eval_every;
+  o.presets = c.presets;
+  o.force = true;
+  std::string label = entry;
+  for (char& ch : label) {
+    if (ch == ':' || ch == '=' || ch == '/') ch = '_';
+  }
+  const std::string base = c.out.empty() ? "runs/compare-" + c.env + "-s" + std::to_string(c.seed) : c.out;
+  o.out = base + "/" + label;
+  return o;
+}
+
+void run(const CompareOptions& c) {
+  std::vector<std::pair<std::string, TrainSummary>> rows;
+  for (const std::string& entry : c.algos) {
+    std::printf("== %s on %s (%ld steps, seed %llu)\n", entry.c_str(), c.env.c_str(), c.steps,
+                static_cast<unsigned long long>(c.seed));
+    std::fflush(stdout);
+    rows.emplace_back(entry, run_training(entry_options(c, entry), true));
+  }
+  std::printf("\n%s, seed %llu, budget %ld environment steps per run (every individual's counted)\n", c.env.c_str(),
+              static_cast<unsigned long long>(c.seed), c.steps);
+  std::printf("%-34s %20s %10s %8s %9s %9s %9s %8s %16s\n", "algorithm", "final eval", "best", "wall s", "steps",
+              "RL steps", "pop steps", "stopped", "pop steps saved");
+  for (const auto& [entry, s] : rows) {
+    const TrainResult& r = s.result;
+    char score[32], saved[32];
+    std::snprintf(score, sizeof score, "%.1f ± %.1f", r.final_eval_mean, r.final_eval_std);
+    std::snprintf(saved, sizeof saved, "%ld (%.1f%%)", s.pop_steps_saved, 100.0 * saved_fraction(s));
+    std::printf("%-34s %20s %10.1f %8.1f %9ld %9ld %9ld %8ld %16s\n", entry.c_str(), score, r.best_eval_mean, r.wall_s,
+                r.steps, s.rl_steps, s.pop_steps, s.evals_stopped, saved);
+  }
+}
+
+}  // namespace
+
+void add_compare_command(CLI::App& app) {
+  auto c = std::make_shared<CompareOptions>();
+  c->presets = default_presets_dir();
+  auto* cmd = app.add_subcommand("compare", "Train several algorithms with one budget and seed, and compare them");
+  cmd->add_option("--env", c->env, "Environment id (see `aerl envs`)")->required();
+  cmd->add_option("--steps", c->steps, "Environment-step budget of each run")->required()->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", c->seed, "Run seed (the same for every algorithm)")->capture_default_str();
+  cmd->add_option("--algos", c->algos,
+                  std::string("Entries NAME[:key=value...], NAME one of ") + kAlgorithms + "; e.g. aerl-td3:early_termination=true")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--out", c->out, "Directory of the runs (default runs/compare-<env>-s<seed>)");
+  cmd->add_option("--eval-every", c->eval_every, "Evaluate every E steps (default: each preset's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--presets", c->presets, "Directory of <algo>.yml presets")->capture_default_str();
+  cmd->callback([c] { run(*c); });
+}
+
+}  // namespace aerl::cli
