@@ -47,3 +47,7 @@ target_link_libraries(bench_nn PRIVATE aerl_algos aerl_bench_report)
 
 add_executable(bench_train bench_train.cc)
 target_link_libraries(bench_train PRIVATE aerl_algos aerl_envs aerl_bench_report)
+
+add_executable(bench_early_termination bench_early_termination.cc)
+target_compile_definitions(bench_early_termination PRIVATE AERL_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_link_libraries(bench_early_termination PRIVATE aerl_algos aerl_envs aerl_bench_report)

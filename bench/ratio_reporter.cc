@@ -19,6 +19,7 @@ void RatioReporter::ReportRuns(const std::vector<Run>& runs) {
       const auto it = run.counters.find(counter);
       if (it != run.counters.end()) values_[counter][run.run_name.str()] = it->second;
     }
+    values_["cpu_time"][run.run_name.str()] = run.GetAdjustedCPUTime();
   }
 }
 
@@ -34,13 +35,13 @@ void RatioReporter::Finalize() {
   if (ratios_.empty()) return;
   std::printf("\n%-48s %14s %14s %10s\n", "ratio to the baseline (same run)", "value", "baseline", "ratio");
   for (const Ratio& r : ratios_) {
-    const char* counter = r.kind == Kind::cost ? "items_per_second" : "gflops";
+    const char* counter = r.kind == Kind::cost ? "items_per_second" : r.kind == Kind::fraction ? "gflops" : "cpu_time";
     const double* num = find(counter, r.numerator);
     const double* den = find(counter, r.denominator);
     if (num == nullptr || den == nullptr) continue;  // filtered out of this run
     const double ratio = r.kind == Kind::cost ? *den / *num : *num / *den;
     std::printf("%-48s %14.4g %14.4g %9.3f%s\n", r.label.c_str(), *num, *den, ratio,
-                r.kind == Kind::cost ? "x cost" : " of peak");
+                r.kind == Kind::cost ? "x cost" : r.kind == Kind::fraction ? " of peak" : "x time");
   }
 }
 

@@ -17,6 +17,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
   enum class Kind {
     cost,      ///< Cost of one item relative to the baseline's: its items/s over ours.
     fraction,  ///< Our `gflops` counter as a fraction of the baseline's (e.g. of sgemm peak).
+    time,      ///< Our CPU time per iteration over the baseline's.
   };
   /// Declares the ratio of the benchmark `numerator` to its baseline `denominator`.
   void add_ratio(std::string label, std::string numerator, std::string denominator, Kind kind = Kind::cost);

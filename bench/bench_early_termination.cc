@@ -1,0 +1,105 @@
+// bench_early_termination: one AERL generation — a population of 10 mutated (σ = 0.1) from a
+// trained policy, each individual evaluated once by Algorithm 2 — with and without early
+// termination, on every env that ships a trained policy in data/policies/<id>.ckpt. Counters:
+// environment steps/s, steps per generation, the fraction of the population's steps early
+// termination saved (up to the time limit) and the evaluations it stopped. The iteration time is
+// the time per generation; the ratio compares the generation costs of the two modes.
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "algos/aerl.h"
+#include "algos/presets.h"
+#include "algos/td3.h"
+#include "algos/trainer.h"
+#include "bench/ratio_reporter.h"
+#include "core/adaptive_mutation.h"
+#include "core/checkpoint.h"
+#include "core/early_termination.h"
+#include "envs/registry.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kPopulation = 10;
+constexpr double kSigma = 0.1;
+
+struct Task {
+  const aerl::EnvEntry* entry;
+  fs::path policy;
+  int min_steps;  // m from the shipped AERL preset
+};
+
+void generation(benchmark::State& state, const Task* task, bool early_termination) {
+  auto env = task->entry->make();
+  const aerl::Mlp trained = aerl::load_checkpoint(task->policy);
+  aerl::Mlp child(trained.spec());
+  const aerl::EarlyTerminationRule rule{early_termination, task->min_steps};
+  aerl::StepAverage avg;
+  const int limit = env->spec().max_episode_steps;
+  aerl::ReplayBuffer staging(limit, trained.input_size(), trained.output_size());
+  aerl::ReplayBuffer replay(200'000, trained.input_size(), trained.output_size());
+  aerl::Rng rng(11);
+  const aerl::Actor act = [&](auto obs, auto a) { child.forward(obs, a); };
+  auto run_generation = [&](long& steps, long& saved, long& stopped) {
+    for (int i = 0; i < kPopulation; ++i) {
+      aerl::mutate_gaussian(trained.parameters(), child.parameters(), kSigma, rng);
+      const aerl::Evaluation e = aerl::evaluate_with_early_termination(*env, rng.next_u64(), act, rule, avg, staging, replay);
+      steps += e.steps;
+      if (e.stopped) {
+        saved += limit - e.steps;
+        ++stopped;
+      }
+    }
+  };
+  // One untimed generation gives avg the history a running AERL has.
+  long steps = 0, saved = 0, stopped = 0;
+  run_generation(steps, saved, stopped);
+  steps = saved = stopped = 0;
+  for (auto _ : state) run_generation(steps, saved, stopped);
+  state.SetItemsProcessed(steps);
+  const double generations = static_cast<double>(state.iterations());
+  state.counters["steps_per_generation"] = static_cast<double>(steps) / generations;
+  state.counters["stopped_per_generation"] = static_cast<double>(stopped) / generations;
+  state.counters["fraction_saved"] = static_cast<double>(saved) / static_cast<double>(steps + saved);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  const fs::path data = std::getenv("AERL_DATA_DIR") != nullptr ? std::getenv("AERL_DATA_DIR") : AERL_DEFAULT_DATA_DIR;
+  static std::vector<Task> tasks;
+  for (const aerl::EnvEntry& entry : aerl::env_entries()) {
+    const fs::path policy = data / "policies" / (entry.id + ".ckpt");
+    if (!fs::exists(policy)) continue;
+    aerl::Td3Config learner;
+    aerl::AerlConfig config;
+    aerl::TrainerConfig trainer;
+    aerl::ConfigFields fields = learner.fields();
+    for (aerl::ConfigField& f : config.fields()) fields.push_back(std::move(f));
+    for (aerl::ConfigField& f : trainer.fields()) fields.push_back(std::move(f));
+    aerl::apply_preset(data / "presets" / "aerl-td3.yml", entry.id, fields);
+    tasks.push_back({&entry, policy, config.min_steps});
+  }
+  aerl::bench::RatioReporter reporter;
+  for (const Task& task : tasks) {
+    const std::string base = "BM_Generation/" + task.entry->id;
+    for (const bool et : {false, true}) {
+      benchmark::RegisterBenchmark((base + (et ? "/early_termination" : "/full")).c_str(),
+                                   [&task, et](benchmark::State& s) { generation(s, &task, et); })
+          ->Unit(benchmark::kMillisecond);
+    }
+    reporter.add_ratio(task.entry->id + " generation, early termination / full", base + "/early_termination", base + "/full",
+                       aerl::bench::RatioReporter::Kind::time);
+  }
+  if (tasks.empty()) std::fprintf(stderr, "bench_early_termination: no data/policies/<env>.ckpt found\n");
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}
