@@ -8,13 +8,6 @@
 namespace aerl {
 namespace {
 
-template <class T>
-void require(bool ok, const char* field, T value, const char* expected) {
-  if (!ok) {
-    throw std::invalid_argument(std::string(field) + " is " + std::to_string(value) + ", expected " + expected);
-  }
-}
-
 MlpSpec spec_of(int in, const std::vector<int>& hidden, int out, Activation a, OutputActivation o, bool norm) {
   MlpSpec spec{{in}, a, o, norm};
   spec.sizes.insert(spec.sizes.end(), hidden.begin(), hidden.end());
@@ -25,18 +18,18 @@ MlpSpec spec_of(int in, const std::vector<int>& hidden, int out, Activation a, O
 }  // namespace
 
 void ActorCriticConfig::validate() const {
-  for (int w : actor_hidden) require(w >= 1, "actor_hidden[]", w, "≥ 1");
-  for (int w : critic_hidden) require(w >= 1, "critic_hidden[]", w, "≥ 1");
-  require(final_layer_scale > 0, "final_layer_scale", final_layer_scale, "> 0");
-  require(actor_lr > 0, "actor_lr", actor_lr, "> 0");
-  require(critic_lr > 0, "critic_lr", critic_lr, "> 0");
-  require(critic_max_grad_norm >= 0, "critic_max_grad_norm", critic_max_grad_norm, "≥ 0 (0 = no clip)");
-  require(gamma >= 0 && gamma <= 1, "gamma", gamma, "in [0, 1]");
-  require(tau > 0 && tau <= 1, "tau", tau, "in (0, 1]");
-  require(batch_size >= 1, "batch_size", batch_size, "≥ 1");
-  require(buffer_size >= batch_size, "buffer_size", buffer_size, "≥ batch_size");
-  require(random_steps >= 0, "random_steps", random_steps, "≥ 0");
-  require(learning_starts >= 1, "learning_starts", learning_starts, "≥ 1");
+  for (int w : actor_hidden) require_field(w >= 1, "actor_hidden[]", w, "≥ 1");
+  for (int w : critic_hidden) require_field(w >= 1, "critic_hidden[]", w, "≥ 1");
+  require_field(final_layer_scale > 0, "final_layer_scale", final_layer_scale, "> 0");
+  require_field(actor_lr > 0, "actor_lr", actor_lr, "> 0");
+  require_field(critic_lr > 0, "critic_lr", critic_lr, "> 0");
+  require_field(critic_max_grad_norm >= 0, "critic_max_grad_norm", critic_max_grad_norm, "≥ 0 (0 = no clip)");
+  require_field(gamma >= 0 && gamma <= 1, "gamma", gamma, "in [0, 1]");
+  require_field(tau > 0 && tau <= 1, "tau", tau, "in (0, 1]");
+  require_field(batch_size >= 1, "batch_size", batch_size, "≥ 1");
+  require_field(buffer_size >= batch_size, "buffer_size", buffer_size, "≥ batch_size");
+  require_field(random_steps >= 0, "random_steps", random_steps, "≥ 0");
+  require_field(learning_starts >= 1, "learning_starts", learning_starts, "≥ 1");
 }
 
 ConfigFields ActorCriticConfig::fields() {

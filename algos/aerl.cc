@@ -8,24 +8,20 @@ namespace aerl {
 
 void AerlConfig::validate() const {
   population.validate();
-  auto fail = [](const char* field, double value, const char* expected) {
-    throw std::invalid_argument(std::string(field) + " is " + std::to_string(value) + ", expected " + expected);
-  };
-  if (population.elites() >= population.population_size) {
-    fail("elite_fraction", population.elite_fraction, "to leave at least one non-elite");
-  }
-  if (stagnation_k < 0) fail("stagnation_k", stagnation_k, "≥ 0");
-  if (min_steps < 0) fail("min_steps", min_steps, "≥ 0");
-  if (!(sigma_init > 0)) fail("sigma_init", sigma_init, "> 0");
-  if (!(sigma_upper_init >= sigma_init)) fail("sigma_upper_init", sigma_upper_init, "≥ sigma_init");
-  if (!(sigma_lower_init >= 0 && sigma_lower_init <= sigma_init)) fail("sigma_lower_init", sigma_lower_init, "in [0, sigma_init]");
-  if (!(poor_fraction >= 0)) fail("poor_fraction", poor_fraction, "≥ 0");
+  require_field(population.elites() < population.population_size, "elite_fraction", population.elite_fraction,
+                "to leave at least one non-elite");
+  require_field(stagnation_k >= 0, "stagnation_k", stagnation_k, "≥ 0");
+  require_field(min_steps >= 0, "min_steps", min_steps, "≥ 0");
+  require_field(sigma_init > 0, "sigma_init", sigma_init, "> 0");
+  require_field(sigma_upper_init >= sigma_init, "sigma_upper_init", sigma_upper_init, "≥ sigma_init");
+  require_field(sigma_lower_init >= 0 && sigma_lower_init <= sigma_init, "sigma_lower_init", sigma_lower_init, "in [0, sigma_init]");
+  require_field(poor_fraction >= 0, "poor_fraction", poor_fraction, "≥ 0");
 }
 
 ConfigFields AerlConfig::fields() {
-  return {config_field("population_size", population.population_size),
-          config_field("elite_fraction", population.elite_fraction),
-          config_field("stagnation_k", stagnation_k),
+  ConfigFields f = population.fields();
+  for (ConfigField& own : ConfigFields{
+           config_field("stagnation_k", stagnation_k),
           config_field("min_steps", min_steps),
           config_field("early_termination", early_termination),
           config_field("rl_early_termination", rl_early_termination),
@@ -34,7 +30,10 @@ ConfigFields AerlConfig::fields() {
           config_field("sigma_init", sigma_init),
           config_field("sigma_upper_init", sigma_upper_init),
           config_field("sigma_lower_init", sigma_lower_init),
-          config_field("poor_fraction", poor_fraction)};
+           config_field("poor_fraction", poor_fraction)}) {
+    f.push_back(std::move(own));
+  }
+  return f;
 }
 
 AerlAlgorithm::AerlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const AerlConfig& config, Rng rng)

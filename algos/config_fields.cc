@@ -1,5 +1,7 @@
 #include "algos/config_fields.h"
 
+#include <sstream>
+
 namespace aerl {
 
 void set_config_field(ConfigFields& fields, const std::string& key, const YAML::Node& value,
@@ -32,6 +34,13 @@ void apply_override(ConfigFields& fields, const std::string& assignment) {
     throw std::invalid_argument("--set " + key + ": cannot read value '" + text + "'");
   }
   set_config_field(fields, key, value, "--set " + key);
+}
+
+void require_field(bool ok, const char* field, double value, const char* expected) {
+  if (ok) return;
+  std::ostringstream message;
+  message << field << " is " << value << ", expected " << expected;
+  throw std::invalid_argument(message.str());
 }
 
 nlohmann::ordered_json to_json(const ConfigFields& fields) {

@@ -74,6 +74,10 @@ void set_config_field(ConfigFields& fields, const std::string& key, const YAML::
 /// Applies one `key=value` override (the value is read as YAML: 3, 1e-3, true, [64, 64]).
 void apply_override(ConfigFields& fields, const std::string& assignment);
 
+/// Throws std::invalid_argument "FIELD is VALUE, expected EXPECTED" unless `ok`: the one form of
+/// every config's validate() message.
+void require_field(bool ok, const char* field, double value, const char* expected);
+
 /// Every field's current value as one JSON object.
 nlohmann::ordered_json to_json(const ConfigFields& fields);
 

@@ -8,12 +8,9 @@ namespace aerl {
 
 void DdpgConfig::validate() const {
   base.validate();
-  auto fail = [](const char* field, double value) {
-    throw std::invalid_argument(std::string(field) + " is " + std::to_string(value) + ", expected ≥ 0");
-  };
-  if (!(ou_theta >= 0)) fail("ou_theta", ou_theta);
-  if (!(ou_sigma >= 0)) fail("ou_sigma", ou_sigma);
-  if (!(ou_scale >= 0)) fail("ou_scale", ou_scale);
+  require_field(ou_theta >= 0, "ou_theta", ou_theta, "≥ 0");
+  require_field(ou_sigma >= 0, "ou_sigma", ou_sigma, "≥ 0");
+  require_field(ou_scale >= 0, "ou_scale", ou_scale, "≥ 0");
 }
 
 ConfigFields DdpgConfig::fields() {

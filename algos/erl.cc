@@ -9,30 +9,25 @@ namespace aerl {
 
 void ErlConfig::validate() const {
   population.validate();
-  auto fail = [](const char* field, double value, const char* expected) {
-    throw std::invalid_argument(std::string(field) + " is " + std::to_string(value) + ", expected " + expected);
-  };
-  auto probability = [&](const char* field, double p) {
-    if (!(p >= 0 && p <= 1)) fail(field, p, "in [0, 1]");
-  };
-  if (tournament_size < 1) fail("tournament_size", tournament_size, "≥ 1");
+  auto probability = [](const char* field, double p) { require_field(p >= 0 && p <= 1, field, p, "in [0, 1]"); };
+  require_field(tournament_size >= 1, "tournament_size", tournament_size, "≥ 1");
   probability("crossover_prob", crossover_prob);
   probability("mutation_prob", mutation_prob);
   probability("mutation_fraction", mutation_fraction);
   probability("super_mutation_prob", super_mutation_prob);
   probability("reset_prob", reset_prob);
-  if (super_mutation_prob + reset_prob > 1) fail("reset_prob", reset_prob, "≤ 1 − super_mutation_prob");
-  if (!(mutation_strength >= 0)) fail("mutation_strength", mutation_strength, "≥ 0");
-  if (!(super_mutation_strength >= 0)) fail("super_mutation_strength", super_mutation_strength, "≥ 0");
-  if (!(weight_clamp > 0)) fail("weight_clamp", weight_clamp, "> 0");
-  if (sync_period < 1) fail("sync_period", sync_period, "≥ 1");
-  if (episodes_per_individual < 1) fail("episodes_per_individual", episodes_per_individual, "≥ 1");
+  require_field(super_mutation_prob + reset_prob <= 1, "reset_prob", reset_prob, "≤ 1 − super_mutation_prob");
+  require_field(mutation_strength >= 0, "mutation_strength", mutation_strength, "≥ 0");
+  require_field(super_mutation_strength >= 0, "super_mutation_strength", super_mutation_strength, "≥ 0");
+  require_field(weight_clamp > 0, "weight_clamp", weight_clamp, "> 0");
+  require_field(sync_period >= 1, "sync_period", sync_period, "≥ 1");
+  require_field(episodes_per_individual >= 1, "episodes_per_individual", episodes_per_individual, "≥ 1");
 }
 
 ConfigFields ErlConfig::fields() {
-  return {config_field("population_size", population.population_size),
-          config_field("elite_fraction", population.elite_fraction),
-          config_field("tournament_size", tournament_size),
+  ConfigFields f = population.fields();
+  for (ConfigField& own : ConfigFields{
+           config_field("tournament_size", tournament_size),
           config_field("crossover_prob", crossover_prob),
           config_field("mutation_prob", mutation_prob),
           config_field("mutation_fraction", mutation_fraction),
@@ -42,7 +37,10 @@ ConfigFields ErlConfig::fields() {
           config_field("reset_prob", reset_prob),
           config_field("weight_clamp", weight_clamp),
           config_field("sync_period", sync_period),
-          config_field("episodes_per_individual", episodes_per_individual)};
+           config_field("episodes_per_individual", episodes_per_individual)}) {
+    f.push_back(std::move(own));
+  }
+  return f;
 }
 
 ErlAlgorithm::ErlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const ErlConfig& config, Rng rng)

@@ -13,12 +13,12 @@ constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
 void PopulationConfig::validate() const {
-  if (population_size < 1) {
-    throw std::invalid_argument("population_size is " + std::to_string(population_size) + ", expected ≥ 1");
-  }
-  if (!(elite_fraction >= 0 && elite_fraction < 1)) {
-    throw std::invalid_argument("elite_fraction is " + std::to_string(elite_fraction) + ", expected in [0, 1)");
-  }
+  require_field(population_size >= 1, "population_size", population_size, "≥ 1");
+  require_field(elite_fraction >= 0 && elite_fraction < 1, "elite_fraction", elite_fraction, "in [0, 1)");
+}
+
+ConfigFields PopulationConfig::fields() {
+  return {config_field("population_size", population_size), config_field("elite_fraction", elite_fraction)};
 }
 
 int PopulationConfig::elites() const {

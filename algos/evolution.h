@@ -23,6 +23,8 @@ struct PopulationConfig {
   double elite_fraction = 0.1;  ///< Fraction kept as elites (ERL: Hopper, Ant 0.3; Walker2d 0.2).
   /// Throws std::invalid_argument naming the field and value when one is out of range.
   void validate() const;
+  /// The named fields.
+  ConfigFields fields();
   /// Number of elites: round(elite_fraction × population_size), at least 1.
   [[nodiscard]] int elites() const;
 };

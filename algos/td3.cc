@@ -8,13 +8,10 @@ namespace aerl {
 
 void Td3Config::validate() const {
   base.validate();
-  auto fail = [](const char* field, double value, const char* expected) {
-    throw std::invalid_argument(std::string(field) + " is " + std::to_string(value) + ", expected " + expected);
-  };
-  if (!(policy_noise >= 0)) fail("policy_noise", policy_noise, "≥ 0");
-  if (!(noise_clip >= 0)) fail("noise_clip", noise_clip, "≥ 0");
-  if (policy_delay < 1) fail("policy_delay", policy_delay, "≥ 1");
-  if (!(exploration_noise >= 0)) fail("exploration_noise", exploration_noise, "≥ 0");
+  require_field(policy_noise >= 0, "policy_noise", policy_noise, "≥ 0");
+  require_field(noise_clip >= 0, "noise_clip", noise_clip, "≥ 0");
+  require_field(policy_delay >= 1, "policy_delay", policy_delay, "≥ 1");
+  require_field(exploration_noise >= 0, "exploration_noise", exploration_noise, "≥ 0");
 }
 
 ConfigFields Td3Config::fields() {

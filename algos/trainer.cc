@@ -17,12 +17,9 @@ constexpr std::uint64_t kEvalStream = 0xE7A1;
 }  // namespace
 
 void TrainerConfig::validate() const {
-  auto fail = [](const char* field, long value, const char* expected) {
-    throw std::invalid_argument(std::string(field) + " is " + std::to_string(value) + ", expected " + expected);
-  };
-  if (steps < 1) fail("steps", steps, "≥ 1");
-  if (eval_every < 1) fail("eval_every", eval_every, "≥ 1");
-  if (eval_episodes < 1) fail("eval_episodes", eval_episodes, "≥ 1");
+  require_field(steps >= 1, "steps", steps, "≥ 1");
+  require_field(eval_every >= 1, "eval_every", eval_every, "≥ 1");
+  require_field(eval_episodes >= 1, "eval_episodes", eval_episodes, "≥ 1");
 }
 
 ConfigFields TrainerConfig::fields() {
