@@ -14,5 +14,7 @@ find_package(Bullet REQUIRED CONFIGS BulletConfig-float64.cmake)
 add_library(aerl_bullet INTERFACE)
 target_include_directories(aerl_bullet SYSTEM INTERFACE "${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR}")
 target_compile_definitions(aerl_bullet INTERFACE BT_USE_DOUBLE_PRECISION)
-target_link_libraries(aerl_bullet INTERFACE ${BULLET_LIBRARIES})
+# Only the libraries the suite uses: Debian's float64 build lists BulletInverseDynamics in
+# BULLET_LIBRARIES but does not ship it.
+target_link_libraries(aerl_bullet INTERFACE BulletDynamics-float64 BulletCollision-float64 LinearMath-float64)
 add_library(aerl::bullet ALIAS aerl_bullet)

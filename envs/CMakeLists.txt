@@ -5,3 +5,4 @@ add_library(aerl_envs
   registry.cc
 )
 target_link_libraries(aerl_envs PUBLIC aerl_core)
+add_subdirectory(bullet)

@@ -3,6 +3,9 @@
 #include <array>
 #include <stdexcept>
 
+#include "envs/bullet/half_cheetah.h"
+#include "envs/bullet/hopper.h"
+#include "envs/bullet/walker2d.h"
 #include "envs/classic/mountain_car_continuous.h"
 #include "envs/classic/pendulum.h"
 
@@ -18,6 +21,9 @@ const std::array kEntries = {
     EnvEntry{"Pendulum-v1", &Pendulum::make_spec, &make<Pendulum>},
     EnvEntry{"MountainCarContinuous-v0", &MountainCarContinuous::make_spec,
              &make<MountainCarContinuous>},
+    EnvEntry{"HalfCheetahBulletEnv-v0", &HalfCheetah::make_spec, &make<HalfCheetah>},
+    EnvEntry{"HopperBulletEnv-v0", &Hopper::make_spec, &make<Hopper>},
+    EnvEntry{"Walker2DBulletEnv-v0", &Walker2D::make_spec, &make<Walker2D>},
 };
 
 std::string known_ids() {

@@ -1,0 +1,134 @@
+#pragma once
+/// @file A Bullet world holding one MJCF robot as a Featherstone multibody (btMultiBody) on a
+/// ground plane, set up as PyBullet's locomotion scene: the engine-facing half of every Bullet
+/// task; the task logic sits on top of it (locomotion_task.h).
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "envs/bullet/mjcf_loader.h"
+
+class btCollisionShape;
+class btCollisionObject;
+
+namespace aerl {
+
+/// Physics settings; the defaults are PyBullet's locomotion scene (pybullet_envs).
+struct WorldSettings {
+  double gravity = 9.8;            ///< Downward acceleration (m/s²).
+  double control_dt = 0.0165;      ///< Duration of one control step (s).
+  int substeps = 4;                ///< Fixed substeps of control_dt / substeps per control step.
+  int solver_iterations = 5;       ///< Sequential-impulse iterations per substep.
+  double contact_erp = 0.9;        ///< Error reduction of contacts (PyBullet's default contact ERP).
+  double damping = 0.04;           ///< btMultiBody linear and angular damping (Bullet's default).
+  bool ground = true;              ///< Whether there is a ground plane at z = 0.
+  double ground_friction = 0.8;    ///< Lateral friction of the ground (combined by product).
+  double ground_restitution = 0.5; ///< Restitution of the ground (combined by product).
+};
+
+/// What the world made of one model body.
+struct BodyInfo {
+  std::string name;       ///< The body's name.
+  int link = -1;          ///< Its btMultiBody link, -1 for the base.
+  double mass = 0.0;      ///< Mass (kg).
+  btVector3 inertia{0, 0, 0};  ///< Principal inertia at the COM, in the body frame (kg·m²).
+  std::string shape;      ///< Its geoms in words, e.g. "capsule r=0.05 length=0.4".
+};
+
+/// What the world made of one model joint.
+struct JointInfo {
+  std::string name;       ///< The joint's name.
+  mjcf::JointType type = mjcf::JointType::hinge;  ///< Hinge or slide.
+  int body = -1;          ///< Index of the body it moves.
+  int link = -1;          ///< Its btMultiBody link (whose parent joint it is).
+  bool limited = false;   ///< Whether a limit constraint holds it in [lower, upper].
+  double lower = 0.0;     ///< Lower limit (rad or m).
+  double upper = 0.0;     ///< Upper limit (rad or m).
+};
+
+/// One robot (an mjcf::Model) in a btMultiBodyDynamicsWorld, with PyBullet's import and scene
+/// rules:
+/// - each joint of a body becomes one btMultiBody link; a body with k joints gets k - 1 massless
+///   links before its own; a body without joints is a fixed link; a root body with joints hangs
+///   from a fixed massless base at the world origin, a root body with a free joint is a floating
+///   base, a root body without joints a fixed one;
+/// - inertia: Bullet's calculateLocalInertia of the body's collision shape (the shape itself
+///   when it is one geom at the COM, else the compound of its geoms: a box approximation);
+/// - limited joints get a btMultiBodyJointLimitConstraint; no joint motors (torque control);
+/// - collisions: group = contype, mask = conaffinity of the body's last geom, a pair collides when
+///   either group/mask test passes (MuJoCo's and PyBullet's rule); self-collision on, except
+///   between a link and any of its ancestors; the ground collides with everything;
+/// - gravity, PyBullet's solver settings (WorldSettings), deterministic pair order.
+/// reset() rebuilds every Bullet object (not the shapes) so that no contact cache, warm start or
+/// broadphase history survives from an earlier episode: the same actions give the same episode.
+class MultibodyWorld {
+ public:
+  /// Builds the robot of `model` (throws mjcf::ModelError for what the world cannot build).
+  explicit MultibodyWorld(std::shared_ptr<const mjcf::Model> model, WorldSettings settings = {});
+  ~MultibodyWorld();
+  MultibodyWorld(const MultibodyWorld&) = delete;
+  MultibodyWorld& operator=(const MultibodyWorld&) = delete;
+
+  /// The model.
+  [[nodiscard]] const mjcf::Model& model() const { return *model_; }
+  /// The settings.
+  [[nodiscard]] const WorldSettings& settings() const { return settings_; }
+  /// Per model body: link, mass, inertia and shape.
+  [[nodiscard]] const std::vector<BodyInfo>& bodies() const { return bodies_; }
+  /// Per model joint (bodies in order, joints of a body in order).
+  [[nodiscard]] const std::vector<JointInfo>& joints() const { return joints_; }
+  /// Index in joints() of the joint named `name`; throws std::out_of_range when there is none.
+  [[nodiscard]] int joint_index(const std::string& name) const;
+
+  /// A fresh world: the robot in its reference pose (every joint at 0), at rest, no contacts.
+  void reset();
+  /// Sets joint `j`'s position and velocity (kinematics updated at once).
+  void set_joint_state(int j, double q, double qdot);
+  /// One control step: `joint_torques` (one per joint, N·m or N) held through every substep.
+  void step(std::span<const double> joint_torques);
+
+  /// Position of joint `j` (rad or m).
+  [[nodiscard]] double joint_position(int j) const;
+  /// Velocity of joint `j` (rad/s or m/s).
+  [[nodiscard]] double joint_velocity(int j) const;
+  /// World frame at the COM of body `b` (its body frame's orientation).
+  [[nodiscard]] btTransform com_transform(int b) const;
+  /// World velocity of the COM of body `b`.
+  [[nodiscard]] btVector3 com_velocity(int b) const;
+  /// World position of joint `j`'s pivot, carried by the moving side.
+  [[nodiscard]] btVector3 joint_pivot(int j) const;
+  /// Whether body `b` had a contact point with the ground (any static world geom) after the last step.
+  [[nodiscard]] bool touches_ground(int b) const { return ground_contact_[b]; }
+
+  /// The multibody (for tests and baselines).
+  [[nodiscard]] btMultiBody* multibody() const;
+  /// The dynamics world (for tests and baselines).
+  [[nodiscard]] btMultiBodyDynamicsWorld* dynamics_world() const;
+
+ private:
+  struct LinkPlan;
+  struct CollisionEngine;
+  struct Dynamics;
+
+  void plan(const mjcf::Model& model);
+  void update_ground_contacts();
+
+  std::shared_ptr<const mjcf::Model> model_;
+  WorldSettings settings_;
+  std::vector<BodyInfo> bodies_;
+  std::vector<JointInfo> joints_;
+  std::vector<LinkPlan> links_;   // links_[0] is the base
+  std::vector<std::unique_ptr<btCollisionShape>> shapes_;  // owned, shared by every rebuild
+  std::vector<btCollisionShape*> body_shape_;  // per body, null when it has no geom
+  std::vector<btVector3> joint_pivot_local_;   // per joint, in its link's COM frame
+  std::vector<char> ground_contact_;
+  std::unique_ptr<CollisionEngine> engine_;
+  std::unique_ptr<Dynamics> dynamics_;
+};
+
+}  // namespace aerl
