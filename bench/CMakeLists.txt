@@ -2,6 +2,7 @@
 
 add_executable(aerl
   aerl_main.cc
+  describe_command.cc
   envs_command.cc
   policy_factory.cc
   rollout_command.cc
@@ -11,6 +12,7 @@ target_link_libraries(aerl PRIVATE aerl_envs aerl_algos CLI11::CLI11 nlohmann_js
 
 add_executable(bench_envs
   bench_envs.cc
+  bullet_benchmarks.cc
   classic_benchmarks.cc
   env_benchmarks.cc
   ratio_reporter.cc

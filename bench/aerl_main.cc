@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.failure_message(CLI::FailureMessage::simple);
   aerl::cli::add_envs_command(app);
   aerl::cli::add_rollout_command(app);
+  aerl::cli::add_describe_command(app);
 
   try {
     // CLI11 would report an unknown first word as a missing subcommand; name it instead.

@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   aerl::bench::RatioReporter reporter;
   aerl::bench::register_env_benchmarks();
   aerl::bench::register_classic_benchmarks(reporter);
+  aerl::bench::register_bullet_benchmarks(reporter);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;

@@ -11,4 +11,7 @@ void add_envs_command(CLI::App& app);
 /// `aerl rollout`: runs a policy for some episodes and summarises them.
 void add_rollout_command(CLI::App& app);
 
+/// `aerl describe`: one environment's spaces and limits; a robot's links, joints and masses.
+void add_describe_command(CLI::App& app);
+
 }  // namespace aerl::cli

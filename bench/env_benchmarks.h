@@ -29,4 +29,8 @@ void register_env_benchmarks();
 /// Pendulum and MountainCar: their bare equations as baselines, with ratios.
 void register_classic_benchmarks(RatioReporter& reporter);
 
+/// The Bullet robots: the same model's bare world step as baselines (with simulated seconds per
+/// wall second), the cost of a world rebuild, and the env / bare world ratios.
+void register_bullet_benchmarks(RatioReporter& reporter);
+
 }  // namespace aerl::bench

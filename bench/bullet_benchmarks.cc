@@ -1,0 +1,97 @@
+// Baselines of the Bullet robots: the same model's bare world step (one stepSimulation of 4
+// substeps with the banked random torques, no observation, reward or checks), replaying the env's
+// own episodes, so that the locomotion task's cost reads as a ratio.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bench/env_benchmarks.h"
+#include "core/rng.h"
+#include "envs/bullet/locomotion_task.h"
+
+namespace aerl::bench {
+namespace {
+
+constexpr const char* kRobots[] = {"HalfCheetahBulletEnv-v0", "HopperBulletEnv-v0", "Walker2DBulletEnv-v0"};
+
+constexpr std::size_t kScheduleSteps = 3 * kActionBank;
+
+// Episode lengths of `env` under the banked actions, seeds 0, 1, ... as env_random_actions runs it.
+std::vector<int> episode_lengths(Env& env, const std::vector<float>& actions) {
+  const std::size_t n = env.spec().action_space.size();
+  std::vector<float> observation(env.spec().observation_space.size());
+  std::vector<int> lengths;
+  std::size_t k = 0;
+  for (std::uint64_t seed = 0; k < kScheduleSteps; ++seed) {
+    env.reset(seed, observation);
+    int t = 0;
+    StepResult r;
+    do {
+      r = env.step(std::span(actions).subspan((k++ % kActionBank) * n, n), observation);
+      ++t;
+    } while (!r.terminated && !r.truncated);
+    lengths.push_back(t);
+  }
+  return lengths;
+}
+
+// The env's own world, replaying the env's episodes (same reset noise, same banked actions times
+// the torque scales, fresh world at the same steps) without any task logic: the same physics work.
+void bare_world(benchmark::State& state, const char* id) {
+  const auto env = make_env(id);
+  auto& locomotion = dynamic_cast<LocomotionEnv&>(*env);
+  const std::size_t n = env->spec().action_space.size();
+  const std::vector<float> actions = random_actions(env->spec().action_space);
+  const std::vector<int> lengths = episode_lengths(*env, actions);
+  MultibodyWorld world(std::make_shared<const mjcf::Model>(locomotion.world().model()));
+  std::vector<double> torques(world.joints().size(), 0.0);
+  auto start = [&](std::size_t episode) {
+    world.reset();
+    Rng rng(episode);
+    for (std::size_t a = 0; a < n; ++a) world.set_joint_state(locomotion.actuated_joint(static_cast<int>(a)), rng.uniform(-0.1, 0.1), 0.0);
+  };
+  std::size_t k = 0, episode = 0;
+  int t = 0;
+  start(episode);
+  for (auto _ : state) {
+    for (std::size_t a = 0; a < n; ++a) {
+      const int i = static_cast<int>(a);
+      torques[locomotion.actuated_joint(i)] = locomotion.torque_scale(i) * actions[k * n + a];
+    }
+    world.step(torques);
+    k = (k + 1) % kActionBank;
+    if (++t == lengths[episode]) {
+      episode = (episode + 1) % lengths.size();
+      if (episode == 0) k = 0;
+      t = 0;
+      start(episode);
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["sim_s_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * world.settings().control_dt,
+                         benchmark::Counter::kIsRate);
+}
+
+// A fresh world (every Bullet object rebuilt), as each episode's reset does.
+void world_reset(benchmark::State& state, const char* id) {
+  const auto env = make_env(id);
+  const auto& locomotion = dynamic_cast<const LocomotionEnv&>(*env);
+  MultibodyWorld world(std::make_shared<const mjcf::Model>(locomotion.world().model()));
+  for (auto _ : state) world.reset();
+  state.SetItemsProcessed(state.iterations());
+}
+
+}  // namespace
+
+void register_bullet_benchmarks(RatioReporter& reporter) {
+  for (const char* id : kRobots) {
+    benchmark::RegisterBenchmark((std::string("BM_BareWorld/") + id).c_str(), bare_world, id);
+    benchmark::RegisterBenchmark((std::string("BM_WorldReset/") + id).c_str(), world_reset, id);
+    reporter.add_ratio(std::string(id) + " env / bare world step", std::string("BM_Env/") + id + "/random",
+                       std::string("BM_BareWorld/") + id);
+  }
+}
+
+}  // namespace aerl::bench

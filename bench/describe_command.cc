@@ -1,0 +1,131 @@
+// `aerl describe`: what a user needs to know about one task; for a Bullet robot every link with
+// its mass and shape, every joint with its range and torque scale, total mass and time step.
+
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "bench/commands.h"
+#include "envs/bullet/locomotion_task.h"
+#include "envs/registry.h"
+
+namespace aerl::cli {
+namespace {
+
+/// A Bullet robot's link, joint and world facts, as one JSON object's fields.
+void add_robot(nlohmann::ordered_json& j, const LocomotionEnv& env) {
+  const MultibodyWorld& world = env.world();
+  const WorldSettings& s = world.settings();
+  j["model"] = world.model().source;
+  j["total_mass"] = world.model().total_mass();
+  j["control_dt"] = s.control_dt;
+  j["substeps"] = s.substeps;
+  j["timestep"] = s.control_dt / s.substeps;
+  j["gravity"] = s.gravity;
+  j["solver_iterations"] = s.solver_iterations;
+  j["ground_friction"] = s.ground_friction;
+  j["ground_restitution"] = s.ground_restitution;
+  j["links"] = nlohmann::ordered_json::array();
+  for (const BodyInfo& b : world.bodies()) {
+    j["links"].push_back({{"name", b.name},
+                          {"mass", b.mass},
+                          {"inertia", {b.inertia.x(), b.inertia.y(), b.inertia.z()}},
+                          {"shape", b.shape}});
+  }
+  j["joints"] = nlohmann::ordered_json::array();
+  const int actions = static_cast<int>(env.spec().action_space.size());
+  for (int i = 0; i < static_cast<int>(world.joints().size()); ++i) {
+    const JointInfo& joint = world.joints()[i];
+    int action = -1;
+    for (int k = 0; k < actions; ++k) {
+      if (env.actuated_joint(k) == i) action = k;
+    }
+    nlohmann::ordered_json o;
+    o["name"] = joint.name;
+    o["type"] = joint.type == mjcf::JointType::hinge ? "hinge" : "slide";
+    o["body"] = world.bodies()[joint.body].name;
+    o["range"] = joint.limited ? nlohmann::ordered_json{joint.lower, joint.upper} : nlohmann::ordered_json(nullptr);
+    o["action"] = action >= 0 ? nlohmann::ordered_json(action) : nlohmann::ordered_json(nullptr);
+    o["torque_scale"] = action >= 0 ? env.torque_scale(action) : 0.0;
+    j["joints"].push_back(o);
+  }
+}
+
+nlohmann::ordered_json describe_json(const Env& env) {
+  const EnvSpec& spec = env.spec();
+  nlohmann::ordered_json j;
+  j["id"] = spec.id;
+  j["engine"] = spec.engine;
+  j["observation_size"] = spec.observation_space.size();
+  j["action_size"] = spec.action_space.size();
+  j["action_low"] = spec.action_space.low;
+  j["action_high"] = spec.action_space.high;
+  j["max_episode_steps"] = spec.max_episode_steps;
+  j["reward_threshold"] = spec.reward_threshold ? nlohmann::ordered_json(*spec.reward_threshold)
+                                                : nlohmann::ordered_json(nullptr);
+  j["out_of_box_actions"] = spec.out_of_box_actions;
+  if (const auto* robot = dynamic_cast<const LocomotionEnv*>(&env)) add_robot(j, *robot);
+  return j;
+}
+
+std::string fixed(double x, int digits) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  return buf;
+}
+
+void print_text(const nlohmann::ordered_json& j) {
+  std::cout << j["id"].get<std::string>() << " (" << j["engine"].get<std::string>() << ")\n"
+            << "  observation " << j["observation_size"] << ", action " << j["action_size"] << " in ["
+            << j["action_low"][0].get<float>() << ", " << j["action_high"][0].get<float>() << "], "
+            << j["max_episode_steps"] << " steps, reward threshold "
+            << (j["reward_threshold"].is_null() ? std::string("none") : j["reward_threshold"].dump()) << '\n'
+            << "  actions outside the box: " << j["out_of_box_actions"].get<std::string>() << '\n';
+  if (!j.contains("links")) return;
+  std::cout << "  model " << j["model"].get<std::string>() << '\n'
+            << "  control step " << j["control_dt"].get<double>() << " s = " << j["substeps"] << " substeps of "
+            << j["timestep"].get<double>() << " s; gravity " << j["gravity"].get<double>() << " m/s^2; "
+            << j["solver_iterations"] << " solver iterations; ground friction " << j["ground_friction"].get<double>()
+            << ", restitution " << j["ground_restitution"].get<double>() << '\n'
+            << "  links (total mass " << fixed(j["total_mass"].get<double>(), 3) << " kg):\n";
+  for (const auto& l : j["links"]) {
+    std::cout << "    " << l["name"].get<std::string>() << ": " << fixed(l["mass"].get<double>(), 3) << " kg, inertia ("
+              << fixed(l["inertia"][0].get<double>(), 4) << ", " << fixed(l["inertia"][1].get<double>(), 4) << ", "
+              << fixed(l["inertia"][2].get<double>(), 4) << ") kg m^2, " << l["shape"].get<std::string>() << '\n';
+  }
+  std::cout << "  joints:\n";
+  for (const auto& o : j["joints"]) {
+    std::cout << "    " << o["name"].get<std::string>() << ": " << o["type"].get<std::string>() << " of "
+              << o["body"].get<std::string>() << ", range "
+              << (o["range"].is_null() ? std::string("unlimited")
+                                       : "[" + fixed(o["range"][0].get<double>(), 4) + ", " +
+                                             fixed(o["range"][1].get<double>(), 4) + "]")
+              << ", "
+              << (o["action"].is_null() ? std::string("passive")
+                                        : "action " + o["action"].dump() + ", torque scale " +
+                                              fixed(o["torque_scale"].get<double>(), 2))
+              << '\n';
+  }
+}
+
+}  // namespace
+
+void add_describe_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("describe", "Describe one environment: spaces, limits and, for a robot, its links and joints");
+  auto id = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  cmd->add_option("--env", *id, "Environment id (see `aerl envs`)")->required();
+  cmd->add_flag("--json", *json, "Print one JSON object instead of text");
+  cmd->callback([id, json] {
+    const auto env = make_env(*id);
+    const auto j = describe_json(*env);
+    if (*json) {
+      std::cout << j.dump(2) << '\n';
+    } else {
+      print_text(j);
+    }
+  });
+}
+
+}  // namespace aerl::cli
