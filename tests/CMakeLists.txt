@@ -20,3 +20,6 @@ aerl_add_test(envs_test
 aerl_add_test(cli_test SOURCES bench/cli_test.cc LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>")
 add_dependencies(cli_test aerl)
+aerl_add_test(bullet_test
+  SOURCES envs/bullet/mjcf_loader_test.cc envs/bullet/multibody_world_test.cc
+  LIBS aerl_envs)

@@ -39,7 +39,9 @@ std::shared_ptr<const EnvSpec> LocomotionEnv::make_spec(std::string id, std::siz
 
 LocomotionEnv::LocomotionEnv(std::shared_ptr<const EnvSpec> spec, WalkerConfig config)
     : Env(std::move(spec)), config_(std::move(config)) {
-  auto model = std::make_shared<const mjcf::Model>(mjcf::load_file(mjcf::models_dir() + "/" + config_.model_file));
+  const std::string& file = config_.model_file;
+  const std::string path = file.starts_with('/') ? file : mjcf::models_dir() + "/" + file;
+  auto model = std::make_shared<const mjcf::Model>(mjcf::load_file(path));
   world_ = std::make_unique<MultibodyWorld>(model, WorldSettings{});
   const std::string& source = model->source;
   torso_ = model->body_index(config_.torso);

@@ -14,7 +14,7 @@ namespace aerl {
 
 /// The robot-specific numbers of a WalkerBase robot.
 struct WalkerConfig {
-  std::string model_file;  ///< File name under mjcf::models_dir().
+  std::string model_file;  ///< File name under mjcf::models_dir(), or an absolute path.
   std::string torso;       ///< Body whose pose gives height, orientation and velocity.
   double power = 0.0;      ///< PyBullet's `power`: torque = power · power_coef · clip(a, -1, 1).
   /// Actuated joints in action order, with PyBullet's power_coef of each.

@@ -543,7 +543,7 @@ Model parse(std::string_view xml, const std::string& source) {
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
     throw ModelError(source + ":" + std::to_string(doc.ErrorLineNum()) +
-                     ": malformed XML: " + doc.ErrorName());
+                     ": malformed XML (" + doc.ErrorName() + ")");
   }
   return Parser(source).run(doc);
 }

@@ -1,0 +1,180 @@
+// The multibody world: link layout, masses and inertias as PyBullet builds them, gravity, ground
+// contact, joint limits, collision filtering and reproducible resets.
+
+#include "envs/bullet/multibody_world.h"
+
+#include <gtest/gtest.h>
+
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+namespace aerl {
+namespace {
+
+std::shared_ptr<const mjcf::Model> model(const std::string& body) {
+  return std::make_shared<const mjcf::Model>(
+      mjcf::parse("<mujoco model=\"t\"><worldbody>" + body + "</worldbody></mujoco>", "inline.xml"));
+}
+
+const std::string kBall = R"(<body name="ball" pos="0 0 %Z%"><joint type="free"/><geom size="0.1" %G%/></body>)";
+
+std::string ball(double z, const std::string& geom_attributes = "") {
+  std::string s = kBall;
+  s.replace(s.find("%Z%"), 3, std::to_string(z));
+  s.replace(s.find("%G%"), 3, geom_attributes);
+  return s;
+}
+
+TEST(MultibodyWorldTest, FreeFallMatchesHalfGTSquared) {
+  WorldSettings settings;
+  settings.ground = false;
+  settings.damping = 0.0;
+  MultibodyWorld world(model(ball(10.0)), settings);
+  const int steps = 30;
+  const std::vector<double> none;
+  for (int i = 0; i < steps; ++i) world.step(none);
+  const double t = steps * settings.control_dt;
+  const double h = settings.control_dt / settings.substeps;
+  const double z = world.com_transform(0).getOrigin().z();
+  // Semi-implicit Euler falls g·h·t/2 further than the exact parabola.
+  EXPECT_NEAR(z, 10.0 - 0.5 * settings.gravity * t * t - 0.5 * settings.gravity * h * t, 1e-9);
+  EXPECT_NEAR(z, 10.0 - 0.5 * settings.gravity * t * t, 0.011);
+  EXPECT_NEAR(world.com_velocity(0).z(), -settings.gravity * t, 1e-9);
+
+  // Bullet's default damping (PyBullet keeps it) slows the fall measurably.
+  settings.damping = 0.04;
+  MultibodyWorld damped(model(ball(10.0)), settings);
+  for (int i = 0; i < steps; ++i) damped.step(none);
+  EXPECT_GT(damped.com_transform(0).getOrigin().z() - z, 0.005);
+}
+
+TEST(MultibodyWorldTest, DroppedBallComesToRestOnTheGroundWithoutSinking) {
+  MultibodyWorld world(model(ball(0.5)));
+  double lowest = 1.0;
+  for (int i = 0; i < 200; ++i) {
+    world.step({});
+    lowest = std::min(lowest, world.com_transform(0).getOrigin().z());
+  }
+  EXPECT_NEAR(world.com_transform(0).getOrigin().z(), 0.1, 0.005);
+  EXPECT_GT(lowest, 0.09);
+  EXPECT_LT(world.com_velocity(0).length(), 0.01);
+  EXPECT_TRUE(world.touches_ground(0));
+}
+
+TEST(MultibodyWorldTest, ContypeAndConaffinityPassWhenEitherWayMatches) {
+  // contype 1, conaffinity 0: the ground's mask accepts group 1, so the ball still lands.
+  MultibodyWorld lands(model(ball(0.5, "contype=\"1\" conaffinity=\"0\"")));
+  // contype 0, conaffinity 0: nothing collides with it.
+  MultibodyWorld falls(model(ball(0.5, "contype=\"0\" conaffinity=\"0\"")));
+  for (int i = 0; i < 60; ++i) {
+    lands.step({});
+    falls.step({});
+  }
+  EXPECT_NEAR(lands.com_transform(0).getOrigin().z(), 0.1, 0.01);
+  EXPECT_LT(falls.com_transform(0).getOrigin().z(), -1.0);
+  EXPECT_FALSE(falls.touches_ground(0));
+}
+
+const std::string kArm = R"(
+  <body name="base"><geom type="box" size="0.1 0.1 0.1"/>
+    <body name="arm" pos="0 0 1">
+      <joint name="swing" axis="0 0 1" range="-30 30"/>
+      <geom type="capsule" fromto="0 0 0 0.5 0 0" size="0.05"/>
+    </body>
+  </body>)";
+
+TEST(MultibodyWorldTest, ConstantTorqueDrivesAJointToItsLimitAndHoldsIt) {
+  const double limit = 30.0 * std::numbers::pi / 180.0;
+  for (const double torque : {5.0, -5.0}) {
+    MultibodyWorld world(model(kArm));
+    const std::vector<double> torques{torque};
+    double farthest = 0.0;
+    for (int i = 0; i < 300; ++i) {
+      world.step(torques);
+      if (i >= 200) {
+        EXPECT_NEAR(world.joint_position(0), std::copysign(limit, torque), 0.02) << "step " << i;
+      }
+      farthest = std::max(farthest, std::abs(world.joint_position(0)));
+    }
+    EXPECT_LT(farthest, limit + 0.05);
+    EXPECT_LT(std::abs(world.joint_velocity(0)), 0.05);
+  }
+}
+
+TEST(MultibodyWorldTest, HopperLinksMassesAndInertiasArePyBullets) {
+  const auto m = std::make_shared<const mjcf::Model>(mjcf::load_file(mjcf::models_dir() + "/hopper.xml"));
+  MultibodyWorld world(m);
+  btMultiBody* mb = world.multibody();
+  // Fixed massless base at the origin, two massless slide links, then torso, thigh, leg, foot.
+  EXPECT_TRUE(mb->hasFixedBase());
+  EXPECT_EQ(mb->getBaseMass(), 0.0);
+  ASSERT_EQ(mb->getNumLinks(), 6);
+  EXPECT_EQ(mb->getLinkMass(0), 0.0);
+  EXPECT_EQ(mb->getLinkMass(1), 0.0);
+  EXPECT_EQ(world.dynamics_world()->getNumMultiBodyConstraints(), 3);  // the three limited hinges
+  ASSERT_EQ(world.joints().size(), 6u);
+  for (std::size_t b = 0; b < world.bodies().size(); ++b) {
+    EXPECT_EQ(mb->getLinkMass(world.bodies()[b].link), m->bodies[b].mass);
+  }
+  // Capsule inertia: the box around the capsule plus Bullet's 0.04 shape margin on every side.
+  const BodyInfo& torso = world.bodies()[0];
+  const double r = 0.05, length = 0.4, margin = 0.04;
+  const double side = 2 * r + 2 * margin, height = length + 2 * r + 2 * margin;
+  EXPECT_NEAR(torso.inertia.x(), torso.mass / 12 * (side * side + height * height), 1e-12);
+  EXPECT_NEAR(torso.inertia.z(), torso.mass / 12 * (2 * side * side), 1e-12);
+  // The torso's COM is its capsule's middle, the root joints pivot at the world origin.
+  EXPECT_NEAR((world.com_transform(0).getOrigin() - btVector3(0, 0, 1.25)).length(), 0.0, 1e-12);
+  EXPECT_NEAR(world.joint_pivot(world.joint_index("rooty")).length(), 0.0, 1e-12);
+  EXPECT_NEAR((world.joint_pivot(world.joint_index("thigh_joint")) - btVector3(0, 0, 1.05)).length(), 0.0, 1e-12);
+  world.set_joint_state(world.joint_index("rootx"), 0.3, 0.0);
+  EXPECT_NEAR(world.joint_pivot(world.joint_index("thigh_joint")).x(), 0.3, 1e-12);
+  EXPECT_NEAR(world.com_transform(3).getOrigin().x(), 0.3 + 0.065, 1e-12);  // foot capsule middle
+}
+
+TEST(MultibodyWorldTest, OneGeomAtTheComKeepsItsExactInertia) {
+  MultibodyWorld sphere(model(ball(1.0)));
+  const BodyInfo& b = sphere.bodies()[0];
+  EXPECT_NEAR(b.inertia.x(), 0.4 * b.mass * 0.01, 1e-12);
+  MultibodyWorld box(model(R"(<body name="b"><joint type="free"/><geom type="box" size="0.1 0.2 0.3"/></body>)"));
+  const BodyInfo& c = box.bodies()[0];
+  EXPECT_NEAR(c.mass, 1000 * 0.2 * 0.4 * 0.6, 1e-9);
+  EXPECT_NEAR(c.inertia.x(), c.mass / 12 * (0.4 * 0.4 + 0.6 * 0.6), 1e-12);
+  EXPECT_NEAR(c.inertia.z(), c.mass / 12 * (0.2 * 0.2 + 0.4 * 0.4), 1e-12);
+}
+
+TEST(MultibodyWorldTest, ResetReplaysTheSameTrajectoryBitForBit) {
+  const auto m = std::make_shared<const mjcf::Model>(mjcf::load_file(mjcf::models_dir() + "/walker2d.xml"));
+  MultibodyWorld world(m);
+  auto run = [&world](double phase) {
+    world.reset();
+    std::vector<double> torques(world.joints().size(), 0.0), trace;
+    for (int t = 0; t < 150; ++t) {
+      for (std::size_t j = 3; j < torques.size(); ++j) torques[j] = 30.0 * std::sin(0.1 * t + phase + j);
+      world.step(torques);
+      for (std::size_t j = 0; j < torques.size(); ++j) trace.push_back(world.joint_position(static_cast<int>(j)));
+    }
+    return trace;
+  };
+  const auto first = run(0.0);
+  const auto other = run(1.0);
+  const auto again = run(0.0);
+  EXPECT_EQ(first, again);
+  EXPECT_NE(first, other);
+}
+
+TEST(MultibodyWorldTest, OneRobotPerModel) {
+  EXPECT_THROW(MultibodyWorld(model(ball(1.0) + R"(<body name="other"><joint type="free"/><geom size="0.1"/></body>)")),
+               mjcf::ModelError);
+}
+
+TEST(MultibodyWorldTest, StepChecksTheTorqueCount) {
+  MultibodyWorld world(model(kArm));
+  EXPECT_THROW(world.step(std::vector<double>{1.0, 2.0}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace aerl
