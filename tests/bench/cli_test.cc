@@ -58,7 +58,7 @@ class CliTest : public ::testing::Test {
 };
 
 TEST_F(CliTest, HelpOnEveryCommand) {
-  for (const std::string args : {"--help", "envs --help", "rollout --help"}) {
+  for (const std::string args : {"--help", "envs --help", "rollout --help", "describe --help"}) {
     const Result r = run(args);
     EXPECT_EQ(r.code, 0) << args;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << args << "\n" << r.out;
@@ -77,6 +77,8 @@ TEST_F(CliTest, BadUsageAndInputExitWithTwoAndOneLine) {
   expect_usage_error("rollout --env Pendulum-v1 --policy clever", "expected zero, random or heuristic");
   expect_usage_error("rollout --env Pendulum-v1 --policy heuristic", "no heuristic");
   expect_usage_error("rollout --env Pendulum-v1 --trace /nonexistent/dir/t.csv", "/nonexistent/dir");
+  expect_usage_error("describe", "--env");
+  expect_usage_error("describe --env Nope-v9", "known ids: Pendulum-v1");
 }
 
 TEST_F(CliTest, EnvsJsonListsEveryEnvironment) {
@@ -119,6 +121,54 @@ TEST_F(CliTest, RolloutJsonIsOneObjectWithEveryEpisode) {
   }
   EXPECT_EQ(j["mean_return"], 0.0);
   EXPECT_EQ(j["std_return"], 0.0);
+}
+
+TEST_F(CliTest, DescribeJsonOfABulletRobotListsLinksAndJoints) {
+  const Result r = run("describe --env HopperBulletEnv-v0 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["id"], "HopperBulletEnv-v0");
+  EXPECT_EQ(j["engine"], "bullet");
+  EXPECT_EQ(j["substeps"], 4);
+  EXPECT_DOUBLE_EQ(j["control_dt"].get<double>(), 0.0165);
+  ASSERT_EQ(j["links"].size(), 4u);
+  double total = 0.0;
+  for (const auto& link : j["links"]) {
+    EXPECT_TRUE(link["name"].is_string());
+    EXPECT_GT(link["mass"].get<double>(), 0.0);
+    total += link["mass"].get<double>();
+  }
+  EXPECT_NEAR(j["total_mass"].get<double>(), total, 1e-9);
+  ASSERT_EQ(j["joints"].size(), 6u);
+  int actuated = 0;
+  for (const auto& joint : j["joints"]) {
+    for (const char* key : {"name", "range", "torque_scale"}) EXPECT_TRUE(joint.contains(key)) << key;
+    if (joint["torque_scale"].get<double>() > 0.0) {
+      ++actuated;
+      EXPECT_DOUBLE_EQ(joint["torque_scale"].get<double>(), 75.0);
+      ASSERT_EQ(joint["range"].size(), 2u);
+      EXPECT_LT(joint["range"][0].get<double>(), joint["range"][1].get<double>());
+    }
+  }
+  EXPECT_EQ(actuated, 3);
+  const Result text = run("describe --env Walker2DBulletEnv-v0");
+  EXPECT_EQ(text.code, 0);
+  EXPECT_NE(text.out.find("foot_left_joint"), std::string::npos);
+  const Result classic = run("describe --env Pendulum-v1 --json");
+  ASSERT_EQ(classic.code, 0);
+  const auto c = nlohmann::json::parse(classic.out);
+  EXPECT_EQ(c["observation_size"], 3);
+  EXPECT_FALSE(c.contains("links"));
+}
+
+TEST_F(CliTest, RolloutRunsEveryBulletRobot) {
+  for (const std::string id : {"HalfCheetahBulletEnv-v0", "HopperBulletEnv-v0", "Walker2DBulletEnv-v0"}) {
+    const Result r = run("rollout --env " + id + " --seed 1 --episodes 2 --policy random --json");
+    ASSERT_EQ(r.code, 0) << id << "\n" << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["episodes"].size(), 2u);
+    for (const auto& e : j["episodes"]) EXPECT_TRUE(e["terminated"].get<bool>() || e["truncated"].get<bool>());
+  }
 }
 
 TEST_F(CliTest, SameSeedSameOutput) {
