@@ -166,6 +166,32 @@ TEST(MultibodyWorldTest, ResetReplaysTheSameTrajectoryBitForBit) {
   EXPECT_NE(first, other);
 }
 
+TEST(MultibodyWorldTest, ComVelocitiesAreTheRatesOfTheComPositions) {
+  WorldSettings settings;
+  settings.control_dt = 0.0005;
+  settings.substeps = 1;
+  settings.ground = false;  // no contact or limit impulses: positions integrate the velocities
+  const auto m = std::make_shared<const mjcf::Model>(mjcf::load_file(mjcf::models_dir() + "/walker2d.xml"));
+  MultibodyWorld world(m, settings);
+  std::vector<double> torques(world.joints().size(), 0.0);
+  for (std::size_t j = 3; j < torques.size(); ++j) torques[j] = j % 2 ? 2.0 : -1.5;
+  world.set_joint_state(world.joint_index("rooty"), 0.3, 1.0);
+  world.set_joint_state(world.joint_index("rootx"), 0.0, 0.5);
+  for (const char* joint : {"thigh_joint", "leg_joint", "thigh_left_joint", "leg_left_joint"}) {
+    world.set_joint_state(world.joint_index(joint), -0.8, 1.5);
+  }
+  for (int t = 0; t < 200; ++t) {
+    std::vector<btVector3> before;
+    for (std::size_t b = 0; b < world.bodies().size(); ++b) before.push_back(world.com_transform(static_cast<int>(b)).getOrigin());
+    world.step(torques);
+    for (std::size_t b = 0; b < world.bodies().size(); ++b) {
+      const btVector3 rate = (world.com_transform(static_cast<int>(b)).getOrigin() - before[b]) / settings.control_dt;
+      ASSERT_LT((rate - world.com_velocity(static_cast<int>(b))).length(), 2e-3 * (1.0 + rate.length()))
+          << world.bodies()[b].name << " step " << t;
+    }
+  }
+}
+
 TEST(MultibodyWorldTest, OneRobotPerModel) {
   EXPECT_THROW(MultibodyWorld(model(ball(1.0) + R"(<body name="other"><joint type="free"/><geom size="0.1"/></body>)")),
                mjcf::ModelError);
