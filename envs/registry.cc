@@ -3,8 +3,10 @@
 #include <array>
 #include <stdexcept>
 
+#include "envs/bullet/ant.h"
 #include "envs/bullet/half_cheetah.h"
 #include "envs/bullet/hopper.h"
+#include "envs/bullet/swimmer.h"
 #include "envs/bullet/walker2d.h"
 #include "envs/classic/mountain_car_continuous.h"
 #include "envs/classic/pendulum.h"
@@ -24,6 +26,8 @@ const std::array kEntries = {
     EnvEntry{"HalfCheetahBulletEnv-v0", &HalfCheetah::make_spec, &make<HalfCheetah>},
     EnvEntry{"HopperBulletEnv-v0", &Hopper::make_spec, &make<Hopper>},
     EnvEntry{"Walker2DBulletEnv-v0", &Walker2D::make_spec, &make<Walker2D>},
+    EnvEntry{"AntBulletEnv-v0", &Ant::make_spec, &make<Ant>},
+    EnvEntry{"SwimmerBulletEnv-v0", &Swimmer::make_spec, &make<Swimmer>},
 };
 
 std::string known_ids() {

@@ -23,5 +23,6 @@ add_dependencies(cli_test aerl)
 aerl_add_test(bullet_test
   SOURCES envs/bullet/mjcf_loader_test.cc envs/bullet/multibody_world_test.cc
           envs/bullet/locomotion_task_test.cc envs/bullet/hopper_test.cc envs/bullet/walker2d_test.cc
-          envs/bullet/half_cheetah_test.cc
+          envs/bullet/half_cheetah_test.cc envs/bullet/fluid_drag_test.cc envs/bullet/ant_test.cc
+          envs/bullet/swimmer_test.cc
   LIBS aerl_envs)

@@ -42,7 +42,7 @@ LocomotionEnv::LocomotionEnv(std::shared_ptr<const EnvSpec> spec, WalkerConfig c
   const std::string& file = config_.model_file;
   const std::string path = file.starts_with('/') ? file : mjcf::models_dir() + "/" + file;
   auto model = std::make_shared<const mjcf::Model>(mjcf::load_file(path));
-  world_ = std::make_unique<MultibodyWorld>(model, WorldSettings{});
+  world_ = std::make_unique<MultibodyWorld>(model, config_.world);
   const std::string& source = model->source;
   torso_ = model->body_index(config_.torso);
 

@@ -21,6 +21,8 @@ struct WalkerConfig {
   std::vector<std::pair<std::string, double>> joints;
   /// Bodies whose ground contact is observed (PyBullet's foot_list), in observation order.
   std::vector<std::string> feet;
+  /// The physics (PyBullet's locomotion scene by default).
+  WorldSettings world;
 };
 
 /// A PyBullet locomotion task on a MultibodyWorld.
@@ -37,12 +39,15 @@ struct WalkerConfig {
 /// terminates when the robot's alive bonus is negative (unless the robot never terminates early).
 /// A state that is not finite or beyond 1e4 m or 1e3 m/s (rad/s) gives a NaN observation, which
 /// the framework truncates with Truncation::non_finite; such steps are counted (bad_states()).
+/// (Bullet itself clamps every joint and base velocity coordinate to ±100.)
 class LocomotionEnv : public Env {
  public:
   ~LocomotionEnv() override;
 
   /// The world (model, links, joints).
   [[nodiscard]] const MultibodyWorld& world() const { return *world_; }
+  /// The world, to set a state directly (tests, tools); the next step starts from it.
+  [[nodiscard]] MultibodyWorld& world() { return *world_; }
   /// Torque per unit of action of actuated joint `k` (power · power_coef = the motor's gear).
   [[nodiscard]] double torque_scale(int k) const { return gears_[k]; }
   /// Index in world().joints() of actuated joint `k`.

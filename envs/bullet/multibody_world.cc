@@ -290,6 +290,7 @@ void MultibodyWorld::reset() {
   solver.m_warmstartingFactor = 0.1;
   solver.m_leastSquaresResidualThreshold = 1e-7;
   world.getDispatchInfo().m_deterministicOverlappingPairs = true;
+  world.setInternalTickCallback(&MultibodyWorld::before_substep, this, true);
 
   // Static world: the ground plane and the model's world geoms.
   auto add_static = [&](std::unique_ptr<btCollisionShape> shape, const btTransform& at, double friction,
@@ -395,6 +396,21 @@ void MultibodyWorld::set_joint_state(int j, double q, double qdot) {
   mb.updateCollisionObjectWorldTransforms(dynamics_->scratch_q, dynamics_->scratch_m);
 }
 
+void MultibodyWorld::set_base_transform(const btTransform& com_frame) {
+  btMultiBody& mb = *dynamics_->body;
+  mb.setBaseWorldTransform(com_frame);
+  mb.setBaseVel(btVector3(0, 0, 0));
+  mb.setBaseOmega(btVector3(0, 0, 0));
+  mb.forwardKinematics(dynamics_->scratch_q, dynamics_->scratch_m);
+  mb.updateCollisionObjectWorldTransforms(dynamics_->scratch_q, dynamics_->scratch_m);
+}
+
+void MultibodyWorld::before_substep(btDynamicsWorld* world, btScalar /*h*/) {
+  auto* self = static_cast<MultibodyWorld*>(world->getWorldUserInfo());
+  if (self->hook_) self->hook_(*self->dynamics_->body, self->substep_);
+  ++self->substep_;
+}
+
 void MultibodyWorld::step(std::span<const double> joint_torques) {
   if (joint_torques.size() != joints_.size()) {
     throw std::invalid_argument(model_->source + ": step needs " + std::to_string(joints_.size()) +
@@ -406,6 +422,7 @@ void MultibodyWorld::step(std::span<const double> joint_torques) {
   }
   // Forces are cleared only after the last substep, so the torques act through all of them.
   const double dt = settings_.control_dt;
+  substep_ = 0;
   dynamics_->world.stepSimulation(dt, settings_.substeps, dt / settings_.substeps);
   update_ground_contacts();
 }

@@ -6,6 +6,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -89,6 +90,13 @@ class MultibodyWorld {
   void reset();
   /// Sets joint `j`'s position and velocity (kinematics updated at once).
   void set_joint_state(int j, double q, double qdot);
+  /// Moves a floating base: its COM frame to `com_frame`, at rest (kinematics updated at once).
+  void set_base_transform(const btTransform& com_frame);
+  /// Something that acts before every substep (e.g. a fluid's forces), given the substep's index
+  /// in the control step; it stays across resets. Forces it adds last until the control step ends.
+  using SubstepHook = std::function<void(btMultiBody& body, int substep)>;
+  /// Installs `hook` (an empty one removes it).
+  void set_substep_hook(SubstepHook hook) { hook_ = std::move(hook); }
   /// One control step: `joint_torques` (one per joint, N·m or N) held through every substep.
   void step(std::span<const double> joint_torques);
 
@@ -117,6 +125,7 @@ class MultibodyWorld {
 
   void plan(const mjcf::Model& model);
   void update_ground_contacts();
+  static void before_substep(btDynamicsWorld* world, btScalar h);
 
   std::shared_ptr<const mjcf::Model> model_;
   WorldSettings settings_;
@@ -127,6 +136,8 @@ class MultibodyWorld {
   std::vector<btCollisionShape*> body_shape_;  // per body, null when it has no geom
   std::vector<btVector3> joint_pivot_local_;   // per joint, in its link's COM frame
   std::vector<char> ground_contact_;
+  SubstepHook hook_;
+  int substep_ = 0;
   std::unique_ptr<CollisionEngine> engine_;
   std::unique_ptr<Dynamics> dynamics_;
 };

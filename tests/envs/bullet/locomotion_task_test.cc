@@ -191,7 +191,8 @@ TEST_P(LocomotionTaskTest, ZeroActionNeverSinksThroughTheGround) {
 INSTANTIATE_TEST_SUITE_P(Robots, LocomotionTaskTest,
                          ::testing::Values(Robot{"HopperBulletEnv-v0", 15, 3, 1, 2500.0},
                                            Robot{"Walker2DBulletEnv-v0", 22, 6, 2, 2500.0},
-                                           Robot{"HalfCheetahBulletEnv-v0", 26, 6, 6, 3000.0}),
+                                           Robot{"HalfCheetahBulletEnv-v0", 26, 6, 6, 3000.0},
+                                           Robot{"AntBulletEnv-v0", 28, 8, 4, 2500.0}),
                          [](const auto& info) {
                            std::string id = info.param.id;
                            return id.substr(0, id.find("BulletEnv"));
