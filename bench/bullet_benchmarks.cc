@@ -1,6 +1,6 @@
 // Baselines of the Bullet robots: the same model's bare world step (one stepSimulation of 4
 // substeps with the banked random torques, no observation, reward or checks), replaying the env's
-// own episodes, so that the locomotion task's cost reads as a ratio.
+// own episodes (the swimmer's never end early), so that each task's cost reads as a ratio.
 
 #include <memory>
 #include <string>
@@ -8,12 +8,15 @@
 
 #include "bench/env_benchmarks.h"
 #include "core/rng.h"
+#include "envs/bullet/fluid_drag.h"
 #include "envs/bullet/locomotion_task.h"
+#include "envs/bullet/swimmer.h"
 
 namespace aerl::bench {
 namespace {
 
-constexpr const char* kRobots[] = {"HalfCheetahBulletEnv-v0", "HopperBulletEnv-v0", "Walker2DBulletEnv-v0"};
+constexpr const char* kRobots[] = {"HalfCheetahBulletEnv-v0", "HopperBulletEnv-v0", "Walker2DBulletEnv-v0",
+                                   "AntBulletEnv-v0"};
 
 constexpr std::size_t kScheduleSteps = 3 * kActionBank;
 
@@ -74,6 +77,36 @@ void bare_world(benchmark::State& state, const char* id) {
                          benchmark::Counter::kIsRate);
 }
 
+// The swimmer's world with its fluid drag (part of its physics), the banked actions times the
+// gears, a fresh world every 1000 steps (its episodes never end early).
+void bare_swimmer_world(benchmark::State& state) {
+  Swimmer env;
+  MultibodyWorld world(std::make_shared<const mjcf::Model>(env.world().model()), env.world().settings());
+  FluidDrag drag(world, Swimmer::kMedium);
+  world.set_substep_hook([&drag](btMultiBody& body, int substep) { drag.apply(body, substep); });
+  const std::size_t n = env.spec().action_space.size();
+  const std::vector<float> actions = random_actions(env.spec().action_space);
+  std::vector<double> torques(world.joints().size(), 0.0);
+  std::size_t k = 0;
+  int t = 0;
+  for (auto _ : state) {
+    for (std::size_t a = 0; a < n; ++a) {
+      const int i = static_cast<int>(a);
+      torques[env.actuated_joint(i)] = env.torque_scale(i) * actions[k * n + a];
+    }
+    world.step(torques);
+    k = (k + 1) % kActionBank;
+    if (++t == env.spec().max_episode_steps) {
+      world.reset();
+      t = 0;
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["sim_s_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * world.settings().control_dt,
+                         benchmark::Counter::kIsRate);
+}
+
 // A fresh world (every Bullet object rebuilt), as each episode's reset does.
 void world_reset(benchmark::State& state, const char* id) {
   const auto env = make_env(id);
@@ -92,6 +125,9 @@ void register_bullet_benchmarks(RatioReporter& reporter) {
     reporter.add_ratio(std::string(id) + " env / bare world step", std::string("BM_Env/") + id + "/random",
                        std::string("BM_BareWorld/") + id);
   }
+  benchmark::RegisterBenchmark("BM_BareWorld/SwimmerBulletEnv-v0", bare_swimmer_world);
+  reporter.add_ratio("SwimmerBulletEnv-v0 env / bare world step", "BM_Env/SwimmerBulletEnv-v0/random",
+                     "BM_BareWorld/SwimmerBulletEnv-v0");
 }
 
 }  // namespace aerl::bench

@@ -8,13 +8,15 @@
 
 #include "bench/commands.h"
 #include "envs/bullet/locomotion_task.h"
+#include "envs/bullet/swimmer.h"
 #include "envs/registry.h"
 
 namespace aerl::cli {
 namespace {
 
 /// A Bullet robot's link, joint and world facts, as one JSON object's fields.
-void add_robot(nlohmann::ordered_json& j, const LocomotionEnv& env) {
+template <class Robot>
+void add_robot(nlohmann::ordered_json& j, const Robot& env) {
   const MultibodyWorld& world = env.world();
   const WorldSettings& s = world.settings();
   j["model"] = world.model().source;
@@ -24,6 +26,7 @@ void add_robot(nlohmann::ordered_json& j, const LocomotionEnv& env) {
   j["timestep"] = s.control_dt / s.substeps;
   j["gravity"] = s.gravity;
   j["solver_iterations"] = s.solver_iterations;
+  j["ground"] = s.ground;
   j["ground_friction"] = s.ground_friction;
   j["ground_restitution"] = s.ground_restitution;
   j["links"] = nlohmann::ordered_json::array();
@@ -66,6 +69,10 @@ nlohmann::ordered_json describe_json(const Env& env) {
                                                 : nlohmann::ordered_json(nullptr);
   j["out_of_box_actions"] = spec.out_of_box_actions;
   if (const auto* robot = dynamic_cast<const LocomotionEnv*>(&env)) add_robot(j, *robot);
+  if (const auto* swimmer = dynamic_cast<const Swimmer*>(&env)) {
+    add_robot(j, *swimmer);
+    j["fluid"] = {{"density", Swimmer::kMedium.density}, {"viscosity", Swimmer::kMedium.viscosity}};
+  }
   return j;
 }
 
@@ -86,8 +93,14 @@ void print_text(const nlohmann::ordered_json& j) {
   std::cout << "  model " << j["model"].get<std::string>() << '\n'
             << "  control step " << j["control_dt"].get<double>() << " s = " << j["substeps"] << " substeps of "
             << j["timestep"].get<double>() << " s; gravity " << j["gravity"].get<double>() << " m/s^2; "
-            << j["solver_iterations"] << " solver iterations; ground friction " << j["ground_friction"].get<double>()
-            << ", restitution " << j["ground_restitution"].get<double>() << '\n'
+            << j["solver_iterations"] << " solver iterations; "
+            << (j["ground"].get<bool>() ? "ground" : "no ground (values unused):") << " friction " << j["ground_friction"].get<double>()
+            << ", restitution " << j["ground_restitution"].get<double>() << '\n';
+  if (j.contains("fluid")) {
+    std::cout << "  in a fluid of density " << j["fluid"]["density"].get<double>() << " kg/m^3, viscosity "
+              << j["fluid"]["viscosity"].get<double>() << " Pa s (inertia-box drag on every link)\n";
+  }
+  std::cout
             << "  links (total mass " << fixed(j["total_mass"].get<double>(), 3) << " kg):\n";
   for (const auto& l : j["links"]) {
     std::cout << "    " << l["name"].get<std::string>() << ": " << fixed(l["mass"].get<double>(), 3) << " kg, inertia ("

@@ -30,7 +30,7 @@ void register_env_benchmarks();
 void register_classic_benchmarks(RatioReporter& reporter);
 
 /// The Bullet robots: the same model's bare world step as baselines (with simulated seconds per
-/// wall second), the cost of a world rebuild, and the env / bare world ratios.
+/// wall second), the cost of a world rebuild, and the env / bare world ratios (Swimmer included).
 void register_bullet_benchmarks(RatioReporter& reporter);
 
 }  // namespace aerl::bench
