@@ -162,7 +162,8 @@ TEST_F(CliTest, DescribeJsonOfABulletRobotListsLinksAndJoints) {
 }
 
 TEST_F(CliTest, RolloutRunsEveryBulletRobot) {
-  for (const std::string id : {"HalfCheetahBulletEnv-v0", "HopperBulletEnv-v0", "Walker2DBulletEnv-v0"}) {
+  for (const std::string id : {"HalfCheetahBulletEnv-v0", "HopperBulletEnv-v0", "Walker2DBulletEnv-v0",
+                               "AntBulletEnv-v0", "SwimmerBulletEnv-v0"}) {
     const Result r = run("rollout --env " + id + " --seed 1 --episodes 2 --policy random --json");
     ASSERT_EQ(r.code, 0) << id << "\n" << r.err;
     const auto j = nlohmann::json::parse(r.out);
