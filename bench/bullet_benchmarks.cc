@@ -15,8 +15,8 @@
 namespace aerl::bench {
 namespace {
 
-constexpr const char* kRobots[] = {"HalfCheetahBulletEnv-v0", "HopperBulletEnv-v0", "Walker2DBulletEnv-v0",
-                                   "AntBulletEnv-v0"};
+constexpr const char* kRobots[] = {"HalfCheetahBulletEnv-v0", "HopperBulletEnv-v0",
+                                   "Walker2DBulletEnv-v0", "AntBulletEnv-v0"};
 
 constexpr std::size_t kScheduleSteps = 3 * kActionBank;
 
@@ -52,7 +52,9 @@ void bare_world(benchmark::State& state, const char* id) {
   auto start = [&](std::size_t episode) {
     world.reset();
     Rng rng(episode);
-    for (std::size_t a = 0; a < n; ++a) world.set_joint_state(locomotion.actuated_joint(static_cast<int>(a)), rng.uniform(-0.1, 0.1), 0.0);
+    for (std::size_t a = 0; a < n; ++a)
+      world.set_joint_state(locomotion.actuated_joint(static_cast<int>(a)), rng.uniform(-0.1, 0.1),
+                            0.0);
   };
   std::size_t k = 0, episode = 0;
   int t = 0;
@@ -81,7 +83,8 @@ void bare_world(benchmark::State& state, const char* id) {
 // gears, a fresh world every 1000 steps (its episodes never end early).
 void bare_swimmer_world(benchmark::State& state) {
   Swimmer env;
-  MultibodyWorld world(std::make_shared<const mjcf::Model>(env.world().model()), env.world().settings());
+  MultibodyWorld world(std::make_shared<const mjcf::Model>(env.world().model()),
+                       env.world().settings());
   FluidDrag drag(world, Swimmer::kMedium);
   world.set_substep_hook([&drag](btMultiBody& body, int substep) { drag.apply(body, substep); });
   const std::size_t n = env.spec().action_space.size();
@@ -122,12 +125,12 @@ void register_bullet_benchmarks(RatioReporter& reporter) {
   for (const char* id : kRobots) {
     benchmark::RegisterBenchmark((std::string("BM_BareWorld/") + id).c_str(), bare_world, id);
     benchmark::RegisterBenchmark((std::string("BM_WorldReset/") + id).c_str(), world_reset, id);
-    reporter.add_ratio(std::string(id) + " env / bare world step", std::string("BM_Env/") + id + "/random",
-                       std::string("BM_BareWorld/") + id);
+    reporter.add_ratio(std::string(id) + " env / bare world step",
+                       std::string("BM_Env/") + id + "/random", std::string("BM_BareWorld/") + id);
   }
   benchmark::RegisterBenchmark("BM_BareWorld/SwimmerBulletEnv-v0", bare_swimmer_world);
-  reporter.add_ratio("SwimmerBulletEnv-v0 env / bare world step", "BM_Env/SwimmerBulletEnv-v0/random",
-                     "BM_BareWorld/SwimmerBulletEnv-v0");
+  reporter.add_ratio("SwimmerBulletEnv-v0 env / bare world step",
+                     "BM_Env/SwimmerBulletEnv-v0/random", "BM_BareWorld/SwimmerBulletEnv-v0");
 }
 
 }  // namespace aerl::bench

@@ -48,7 +48,8 @@ void add_robot(nlohmann::ordered_json& j, const Robot& env) {
     o["name"] = joint.name;
     o["type"] = joint.type == mjcf::JointType::hinge ? "hinge" : "slide";
     o["body"] = world.bodies()[joint.body].name;
-    o["range"] = joint.limited ? nlohmann::ordered_json{joint.lower, joint.upper} : nlohmann::ordered_json(nullptr);
+    o["range"] = joint.limited ? nlohmann::ordered_json{joint.lower, joint.upper}
+                               : nlohmann::ordered_json(nullptr);
     o["action"] = action >= 0 ? nlohmann::ordered_json(action) : nlohmann::ordered_json(nullptr);
     o["torque_scale"] = action >= 0 ? env.torque_scale(action) : 0.0;
     j["joints"].push_back(o);
@@ -84,33 +85,40 @@ std::string fixed(double x, int digits) {
 
 void print_text(const nlohmann::ordered_json& j) {
   std::cout << j["id"].get<std::string>() << " (" << j["engine"].get<std::string>() << ")\n"
-            << "  observation " << j["observation_size"] << ", action " << j["action_size"] << " in ["
-            << j["action_low"][0].get<float>() << ", " << j["action_high"][0].get<float>() << "], "
-            << j["max_episode_steps"] << " steps, reward threshold "
-            << (j["reward_threshold"].is_null() ? std::string("none") : j["reward_threshold"].dump()) << '\n'
+            << "  observation " << j["observation_size"] << ", action " << j["action_size"]
+            << " in [" << j["action_low"][0].get<float>() << ", "
+            << j["action_high"][0].get<float>() << "], " << j["max_episode_steps"]
+            << " steps, reward threshold "
+            << (j["reward_threshold"].is_null() ? std::string("none")
+                                                : j["reward_threshold"].dump())
+            << '\n'
             << "  actions outside the box: " << j["out_of_box_actions"].get<std::string>() << '\n';
   if (!j.contains("links")) return;
   std::cout << "  model " << j["model"].get<std::string>() << '\n'
-            << "  control step " << j["control_dt"].get<double>() << " s = " << j["substeps"] << " substeps of "
-            << j["timestep"].get<double>() << " s; gravity " << j["gravity"].get<double>() << " m/s^2; "
-            << j["solver_iterations"] << " solver iterations; "
-            << (j["ground"].get<bool>() ? "ground" : "no ground (values unused):") << " friction " << j["ground_friction"].get<double>()
-            << ", restitution " << j["ground_restitution"].get<double>() << '\n';
+            << "  control step " << j["control_dt"].get<double>() << " s = " << j["substeps"]
+            << " substeps of " << j["timestep"].get<double>() << " s; gravity "
+            << j["gravity"].get<double>() << " m/s^2; " << j["solver_iterations"]
+            << " solver iterations; "
+            << (j["ground"].get<bool>() ? "ground" : "no ground (values unused):") << " friction "
+            << j["ground_friction"].get<double>() << ", restitution "
+            << j["ground_restitution"].get<double>() << '\n';
   if (j.contains("fluid")) {
-    std::cout << "  in a fluid of density " << j["fluid"]["density"].get<double>() << " kg/m^3, viscosity "
-              << j["fluid"]["viscosity"].get<double>() << " Pa s (inertia-box drag on every link)\n";
+    std::cout << "  in a fluid of density " << j["fluid"]["density"].get<double>()
+              << " kg/m^3, viscosity " << j["fluid"]["viscosity"].get<double>()
+              << " Pa s (inertia-box drag on every link)\n";
   }
-  std::cout
-            << "  links (total mass " << fixed(j["total_mass"].get<double>(), 3) << " kg):\n";
+  std::cout << "  links (total mass " << fixed(j["total_mass"].get<double>(), 3) << " kg):\n";
   for (const auto& l : j["links"]) {
-    std::cout << "    " << l["name"].get<std::string>() << ": " << fixed(l["mass"].get<double>(), 3) << " kg, inertia ("
-              << fixed(l["inertia"][0].get<double>(), 4) << ", " << fixed(l["inertia"][1].get<double>(), 4) << ", "
-              << fixed(l["inertia"][2].get<double>(), 4) << ") kg m^2, " << l["shape"].get<std::string>() << '\n';
+    std::cout << "    " << l["name"].get<std::string>() << ": " << fixed(l["mass"].get<double>(), 3)
+              << " kg, inertia (" << fixed(l["inertia"][0].get<double>(), 4) << ", "
+              << fixed(l["inertia"][1].get<double>(), 4) << ", "
+              << fixed(l["inertia"][2].get<double>(), 4) << ") kg m^2, "
+              << l["shape"].get<std::string>() << '\n';
   }
   std::cout << "  joints:\n";
   for (const auto& o : j["joints"]) {
-    std::cout << "    " << o["name"].get<std::string>() << ": " << o["type"].get<std::string>() << " of "
-              << o["body"].get<std::string>() << ", range "
+    std::cout << "    " << o["name"].get<std::string>() << ": " << o["type"].get<std::string>()
+              << " of " << o["body"].get<std::string>() << ", range "
               << (o["range"].is_null() ? std::string("unlimited")
                                        : "[" + fixed(o["range"][0].get<double>(), 4) + ", " +
                                              fixed(o["range"][1].get<double>(), 4) + "]")
@@ -125,7 +133,9 @@ void print_text(const nlohmann::ordered_json& j) {
 }  // namespace
 
 void add_describe_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("describe", "Describe one environment: spaces, limits and, for a robot, its links and joints");
+  auto* cmd = app.add_subcommand(
+      "describe",
+      "Describe one environment: spaces, limits and, for a robot, its links and joints");
   auto id = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   cmd->add_option("--env", *id, "Environment id (see `aerl envs`)")->required();

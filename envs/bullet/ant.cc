@@ -15,7 +15,8 @@ Ant::Ant()
                                                 {"ankle_3", 100.0},
                                                 {"hip_4", 100.0},
                                                 {"ankle_4", 100.0}},
-                                     .feet = {"front_left_foot", "front_right_foot", "left_back_foot", "right_back_foot"},
+                                     .feet = {"front_left_foot", "front_right_foot",
+                                              "left_back_foot", "right_back_foot"},
                                  }) {}
 
 std::shared_ptr<const EnvSpec> Ant::make_spec() {

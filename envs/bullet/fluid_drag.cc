@@ -9,13 +9,15 @@ btVector3 inertia_box(const btVector3& principal_inertia, double mass) {
   btVector3 box(0, 0, 0);
   if (!(mass > 0.0)) return box;
   for (int i = 0; i < 3; ++i) {
-    const double s = principal_inertia[(i + 1) % 3] + principal_inertia[(i + 2) % 3] - principal_inertia[i];
+    const double s =
+        principal_inertia[(i + 1) % 3] + principal_inertia[(i + 2) % 3] - principal_inertia[i];
     box[i] = s > 0.0 ? std::sqrt(6.0 * s / mass) : 0.0;
   }
   return box;
 }
 
-Wrench inertia_box_drag(const btVector3& box, const btVector3& v, const btVector3& w, const FluidMedium& medium) {
+Wrench inertia_box_drag(const btVector3& box, const btVector3& v, const btVector3& w,
+                        const FluidMedium& medium) {
   const double pi = std::numbers::pi;
   const double beta = medium.viscosity, rho = medium.density;
   const double d = (box.x() + box.y() + box.z()) / 3.0;
@@ -25,7 +27,8 @@ Wrench inertia_box_drag(const btVector3& box, const btVector3& v, const btVector
   for (int i = 0; i < 3; ++i) {
     const double bj = box[(i + 1) % 3], bk = box[(i + 2) % 3];
     out.force[i] -= 0.5 * rho * bj * bk * std::abs(v[i]) * v[i];
-    out.torque[i] -= rho * box[i] * (std::pow(bj, 4) + std::pow(bk, 4)) * std::abs(w[i]) * w[i] / 64.0;
+    out.torque[i] -=
+        rho * box[i] * (std::pow(bj, 4) + std::pow(bk, 4)) * std::abs(w[i]) * w[i] / 64.0;
   }
   return out;
 }

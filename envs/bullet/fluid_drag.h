@@ -30,7 +30,8 @@ btVector3 inertia_box(const btVector3& principal_inertia, double mass);
 /// and angular velocity `w`, all in the box's (principal) frame:
 ///   viscous   f = -3πβd·v,  τ = -πβd³·ω,  d = (b_x + b_y + b_z)/3;
 ///   quadratic f_i = -½ρ·b_j·b_k·|v_i|·v_i,  τ_i = -ρ·b_i·(b_j⁴ + b_k⁴)·|ω_i|·ω_i / 64.
-Wrench inertia_box_drag(const btVector3& box, const btVector3& v, const btVector3& w, const FluidMedium& medium);
+Wrench inertia_box_drag(const btVector3& box, const btVector3& v, const btVector3& w,
+                        const FluidMedium& medium);
 
 /// Applies inertia_box_drag to every body of a MultibodyWorld with mass, at its COM, recomputed
 /// before every substep (install it with MultibodyWorld::set_substep_hook). The COM frames of the
@@ -49,9 +50,9 @@ class FluidDrag {
 
  private:
   FluidMedium medium_;
-  std::vector<int> links_;        // per body: its btMultiBody link (-1: base)
-  std::vector<btVector3> boxes_;  // per body
-  std::vector<Wrench> applied_;   // per body, world frame, added since the control step began
+  std::vector<int> links_;              // per body: its btMultiBody link (-1: base)
+  std::vector<btVector3> boxes_;        // per body
+  std::vector<Wrench> applied_;         // per body, world frame, added since the control step began
   std::vector<btVector3> omega_, vel_;  // scratch: link velocities in their own frames
 };
 

@@ -5,19 +5,23 @@
 namespace aerl {
 
 Hopper::Hopper()
-    : LocomotionEnv(make_spec(), WalkerConfig{
-                                     .model_file = "hopper.xml",
-                                     .torso = "torso",
-                                     .power = 0.75,
-                                     .joints = {{"thigh_joint", 100.0}, {"leg_joint", 100.0}, {"foot_joint", 100.0}},
-                                     .feet = {"foot"},
-                                 }) {}
+    : LocomotionEnv(
+          make_spec(),
+          WalkerConfig{
+              .model_file = "hopper.xml",
+              .torso = "torso",
+              .power = 0.75,
+              .joints = {{"thigh_joint", 100.0}, {"leg_joint", 100.0}, {"foot_joint", 100.0}},
+              .feet = {"foot"},
+          }) {}
 
 std::shared_ptr<const EnvSpec> Hopper::make_spec() {
   static const auto spec = LocomotionEnv::make_spec("HopperBulletEnv-v0", 3, 1, 2500.0);
   return spec;
 }
 
-double Hopper::alive_bonus(double z, double pitch) const { return z > 0.8 && std::abs(pitch) < 1.0 ? 1.0 : -1.0; }
+double Hopper::alive_bonus(double z, double pitch) const {
+  return z > 0.8 && std::abs(pitch) < 1.0 ? 1.0 : -1.0;
+}
 
 }  // namespace aerl

@@ -23,8 +23,8 @@ btVector3 roll_pitch_yaw(const btMatrix3x3& r) {
 
 }  // namespace
 
-std::shared_ptr<const EnvSpec> LocomotionEnv::make_spec(std::string id, std::size_t joints, std::size_t feet,
-                                                        double reward_threshold) {
+std::shared_ptr<const EnvSpec> LocomotionEnv::make_spec(std::string id, std::size_t joints,
+                                                        std::size_t feet, double reward_threshold) {
   const std::size_t n = 8 + 2 * joints + feet;
   return std::make_shared<const EnvSpec>(EnvSpec{
       .id = std::move(id),
@@ -33,7 +33,8 @@ std::shared_ptr<const EnvSpec> LocomotionEnv::make_spec(std::string id, std::siz
       .action_space = Box::uniform(joints, -1.0f, 1.0f),
       .max_episode_steps = 1000,
       .reward_threshold = reward_threshold,
-      .out_of_box_actions = "clipped to [-1, 1] for the torques; the electricity cost uses the unclipped action",
+      .out_of_box_actions =
+          "clipped to [-1, 1] for the torques; the electricity cost uses the unclipped action",
   });
 }
 
@@ -48,20 +49,21 @@ LocomotionEnv::LocomotionEnv(std::shared_ptr<const EnvSpec> spec, WalkerConfig c
 
   // The model's motors must be the robot's joints, in order, with gear = power · power_coef.
   if (model->motors.size() != config_.joints.size()) {
-    throw mjcf::ModelError(source + ": " + std::to_string(model->motors.size()) + " motors, expected " +
-                           std::to_string(config_.joints.size()));
+    throw mjcf::ModelError(source + ": " + std::to_string(model->motors.size()) +
+                           " motors, expected " + std::to_string(config_.joints.size()));
   }
   for (std::size_t k = 0; k < config_.joints.size(); ++k) {
     const auto& [name, coef] = config_.joints[k];
     const mjcf::Motor& motor = model->motors[k];
     const double gear = config_.power * coef;
     if (motor.joint != name || std::abs(motor.gear - gear) > 1e-9 * gear) {
-      throw mjcf::ModelError(source + ": motor " + std::to_string(k) + " drives '" + motor.joint + "' with gear " +
-                             std::to_string(motor.gear) + ", expected '" + name + "' with gear " +
-                             std::to_string(gear) + " (power × power_coef)");
+      throw mjcf::ModelError(source + ": motor " + std::to_string(k) + " drives '" + motor.joint +
+                             "' with gear " + std::to_string(motor.gear) + ", expected '" + name +
+                             "' with gear " + std::to_string(gear) + " (power × power_coef)");
     }
     const int j = world_->joint_index(name);
-    if (!world_->joints()[j].limited) throw mjcf::ModelError(source + ": actuated joint '" + name + "' needs a range");
+    if (!world_->joints()[j].limited)
+      throw mjcf::ModelError(source + ": actuated joint '" + name + "' needs a range");
     joints_.push_back(j);
     gears_.push_back(motor.gear);
     ctrl_low_.push_back(motor.ctrl_low);
@@ -78,7 +80,9 @@ LocomotionEnv::~LocomotionEnv() = default;
 bool LocomotionEnv::observe(std::span<float> observation) {
   const MultibodyWorld& w = *world_;
   bool sane = true;
-  auto check = [&sane](double x, double bound) { sane = sane && std::isfinite(x) && std::abs(x) <= bound; };
+  auto check = [&sane](double x, double bound) {
+    sane = sane && std::isfinite(x) && std::abs(x) <= bound;
+  };
 
   // Joints: position scaled to [-1, 1] between the limits, 0.1 × speed (float32, as PyBullet).
   const std::size_t n = joints_.size();
@@ -111,7 +115,8 @@ bool LocomotionEnv::observe(std::span<float> observation) {
     sum_x += p.x();
     sum_y += p.y();
   }
-  const double parts = static_cast<double>(w.bodies().size() + w.joints().size() + (w.settings().ground ? 1 : 0));
+  const double parts =
+      static_cast<double>(w.bodies().size() + w.joints().size() + (w.settings().ground ? 1 : 0));
   const double x = sum_x / parts, y = sum_y / parts;
   z_ = torso.getOrigin().z();
   for (int i = 0; i < 3; ++i) {
@@ -157,24 +162,28 @@ void LocomotionEnv::do_reset(std::uint64_t seed, std::span<float> observation) {
 Env::TaskStep LocomotionEnv::do_step(std::span<const float> action, std::span<float> observation) {
   const std::size_t n = joints_.size();
   for (std::size_t k = 0; k < n; ++k) {
-    torques_[joints_[k]] = gears_[k] * std::clamp(static_cast<double>(action[k]), ctrl_low_[k], ctrl_high_[k]);
+    torques_[joints_[k]] =
+        gears_[k] * std::clamp(static_cast<double>(action[k]), ctrl_low_[k], ctrl_high_[k]);
   }
   world_->step(torques_);
   if (!observe(observation)) return {0.0, false};
 
-  // As PyBullet: alive from the clipped observation's height and the pitch, before the contacts update.
+  // As PyBullet: alive from the clipped observation's height and the pitch, before the contacts
+  // update.
   const double alive = alive_bonus(observation[0] + initial_z_, pitch_);
   const double potential_old = potential_;
   potential_ = -distance_ / world_->settings().control_dt;
   const double progress = potential_ - potential_old;
-  for (std::size_t f = 0; f < feet_.size(); ++f) feet_contact_[f] = world_->touches_ground(feet_[f]) ? 1.0f : 0.0f;
+  for (std::size_t f = 0; f < feet_.size(); ++f)
+    feet_contact_[f] = world_->touches_ground(feet_[f]) ? 1.0f : 0.0f;
 
   double power = 0.0, squares = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     power += std::abs(static_cast<double>(action[k]) * joint_speeds_[k]);
     squares += static_cast<double>(action[k]) * action[k];
   }
-  const double electricity = -2.0 * power / static_cast<double>(n) - 0.1 * squares / static_cast<double>(n);
+  const double electricity =
+      -2.0 * power / static_cast<double>(n) - 0.1 * squares / static_cast<double>(n);
   const double joints_at_limit = -0.1 * joints_at_limit_;
   terms_ = {alive, progress, electricity, joints_at_limit};
   return {alive + progress + electricity + joints_at_limit, terminates_early() && alive < 0.0};

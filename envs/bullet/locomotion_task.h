@@ -58,8 +58,8 @@ class LocomotionEnv : public Env {
   [[nodiscard]] const std::array<double, 4>& reward_terms() const { return terms_; }
 
   /// The spec of a WalkerBase task with `joints` actions and `feet` contact flags.
-  static std::shared_ptr<const EnvSpec> make_spec(std::string id, std::size_t joints, std::size_t feet,
-                                                  double reward_threshold);
+  static std::shared_ptr<const EnvSpec> make_spec(std::string id, std::size_t joints,
+                                                  std::size_t feet, double reward_threshold);
 
  protected:
   /// Loads `config.model_file` and checks that its motors match `config` (throws mjcf::ModelError).
@@ -82,11 +82,11 @@ class LocomotionEnv : public Env {
   WalkerConfig config_;
   std::unique_ptr<MultibodyWorld> world_;
   int torso_ = 0;
-  std::vector<int> joints_;       // actuated joint indices in world().joints()
+  std::vector<int> joints_;  // actuated joint indices in world().joints()
   std::vector<double> gears_;
   std::vector<double> ctrl_low_, ctrl_high_;
-  std::vector<int> feet_;          // body indices
-  std::vector<double> torques_;    // per world joint
+  std::vector<int> feet_;        // body indices
+  std::vector<double> torques_;  // per world joint
   std::vector<float> feet_contact_;
   std::vector<float> joint_speeds_;  // 0.1·q̇ of the last observation
   int joints_at_limit_ = 0;

@@ -27,16 +27,18 @@ const std::map<std::string_view, std::set<std::string_view>> kAllowedAttributes 
     {"body", {"name", "pos", "quat", "euler", "axisangle", "childclass"}},
     {"inertial", {"pos", "mass", "diaginertia"}},
     {"joint", {"name", "type", "pos", "axis", "range", "limited", "class"}},
-    {"geom", {"name", "type", "size", "fromto", "pos", "quat", "euler", "axisangle", "friction",
-              "contype", "conaffinity", "condim", "class"}},
+    {"geom",
+     {"name", "type", "size", "fromto", "pos", "quat", "euler", "axisangle", "friction", "contype",
+      "conaffinity", "condim", "class"}},
     {"motor", {"name", "joint", "gear", "ctrlrange", "ctrllimited", "class"}},
 };
 
 /// Attributes accepted without effect, as PyBullet's importer ignores them.
 const std::map<std::string_view, std::set<std::string_view>> kIgnoredAttributes = {
     {"compiler", {"settotalmass", "meshdir", "texturedir"}},
-    {"joint", {"damping", "stiffness", "armature", "ref", "springref", "frictionloss",
-               "solimplimit", "solreflimit", "margin"}},
+    {"joint",
+     {"damping", "stiffness", "armature", "ref", "springref", "frictionloss", "solimplimit",
+      "solreflimit", "margin"}},
     {"geom", {"density", "rgba", "material", "margin", "solimp", "solref", "solmix", "group"}},
 };
 
@@ -62,7 +64,8 @@ class Parser {
     const XMLElement* root = doc.RootElement();
     if (root == nullptr) fail(1, "no root element");
     if (std::string_view(root->Name()) != "mujoco") {
-      fail(root->GetLineNum(), std::string("root element is <") + root->Name() + ">, expected <mujoco>");
+      fail(root->GetLineNum(),
+           std::string("root element is <") + root->Name() + ">, expected <mujoco>");
     }
     check_attributes(root);
     if (const char* name = root->Attribute("model")) model_.name = name;
@@ -116,8 +119,8 @@ class Parser {
       const std::string_view name = a->Name();
       if (allowed != kAllowedAttributes.end() && allowed->second.contains(name)) continue;
       if (ignored != kIgnoredAttributes.end() && ignored->second.contains(name)) continue;
-      fail(e->GetLineNum(), "unsupported attribute '" + std::string(name) + "' of <" +
-                                std::string(e->Name()) + ">");
+      fail(e->GetLineNum(),
+           "unsupported attribute '" + std::string(name) + "' of <" + std::string(e->Name()) + ">");
     }
   }
 
@@ -137,7 +140,8 @@ class Parser {
   std::string class_of(const XMLElement* e, const std::string& inherited) const {
     const char* cls = e->Attribute("class");
     if (cls == nullptr) return inherited;
-    if (!classes_.contains(cls)) fail(e->GetLineNum(), std::string("unknown default class '") + cls + "'");
+    if (!classes_.contains(cls))
+      fail(e->GetLineNum(), std::string("unknown default class '") + cls + "'");
     return cls;
   }
 
@@ -152,15 +156,16 @@ class Parser {
       errno = 0;
       const double x = std::strtod(p, &end);
       if (end == p || errno == ERANGE || !std::isfinite(x)) {
-        fail(v.line, std::string("attribute '") + name + "' = '" + v.text + "' is not a list of numbers");
+        fail(v.line,
+             std::string("attribute '") + name + "' = '" + v.text + "' is not a list of numbers");
       }
       out.push_back(x);
       p = end;
     }
     if (out.size() < min_count || out.size() > max_count) {
-      const std::string expected = min_count == max_count
-                                       ? std::to_string(min_count)
-                                       : std::to_string(min_count) + " to " + std::to_string(max_count);
+      const std::string expected =
+          min_count == max_count ? std::to_string(min_count)
+                                 : std::to_string(min_count) + " to " + std::to_string(max_count);
       fail(v.line, std::string("attribute '") + name + "' = '" + v.text + "' needs " + expected +
                        " number(s), got " + std::to_string(out.size()));
     }
@@ -174,7 +179,8 @@ class Parser {
 
   int integer(const Value& v, const char* name) const {
     const auto x = numbers(v, name, 1, 1);
-    if (x[0] != std::floor(x[0])) fail(v.line, std::string("attribute '") + name + "' must be an integer");
+    if (x[0] != std::floor(x[0]))
+      fail(v.line, std::string("attribute '") + name + "' must be an integer");
     return static_cast<int>(x[0]);
   }
 
@@ -186,7 +192,8 @@ class Parser {
       return with_defaults ? value(e, cls, name) : Value{e->Attribute(name), e->GetLineNum()};
     };
     const Value quat = get("quat"), euler = get("euler"), axisangle = get("axisangle");
-    const int given = (quat.text != nullptr) + (euler.text != nullptr) + (axisangle.text != nullptr);
+    const int given =
+        (quat.text != nullptr) + (euler.text != nullptr) + (axisangle.text != nullptr);
     if (given > 1) fail(e->GetLineNum(), "more than one of quat, euler and axisangle");
     if (quat.text) {
       const auto q = numbers(quat, "quat", 4, 4);
@@ -196,7 +203,8 @@ class Parser {
     }
     if (euler.text) {
       const auto a = numbers(euler, "euler", 3, 3);
-      return btQuaternion(btVector3(1, 0, 0), angle(a[0])) * btQuaternion(btVector3(0, 1, 0), angle(a[1])) *
+      return btQuaternion(btVector3(1, 0, 0), angle(a[0])) *
+             btQuaternion(btVector3(0, 1, 0), angle(a[1])) *
              btQuaternion(btVector3(0, 0, 1), angle(a[2]));
     }
     if (axisangle.text) {
@@ -212,7 +220,8 @@ class Parser {
     check_attributes(e);
     if (const char* a = e->Attribute("angle")) {
       const std::string_view s = a;
-      if (s != "degree" && s != "radian") fail(e->GetLineNum(), "angle must be 'degree' or 'radian', got '" + std::string(s) + "'");
+      if (s != "degree" && s != "radian")
+        fail(e->GetLineNum(), "angle must be 'degree' or 'radian', got '" + std::string(s) + "'");
       degrees_ = s == "degree";
     }
     if (const char* c = e->Attribute("coordinate"); c && std::string_view(c) != "local") {
@@ -220,7 +229,8 @@ class Parser {
     }
     if (const char* i = e->Attribute("inertiafromgeom")) {
       const std::string_view s = i;
-      if (s != "true" && s != "false") fail(e->GetLineNum(), "inertiafromgeom must be 'true' or 'false'");
+      if (s != "true" && s != "false")
+        fail(e->GetLineNum(), "inertiafromgeom must be 'true' or 'false'");
       inertia_from_geom_ = s == "true";
     }
   }
@@ -231,7 +241,8 @@ class Parser {
     std::string name = parent;
     if (const char* cls = e->Attribute("class")) {
       name = cls;
-      if (classes_.contains(name) && name != "main") fail(e->GetLineNum(), "default class '" + name + "' defined twice");
+      if (classes_.contains(name) && name != "main")
+        fail(e->GetLineNum(), "default class '" + name + "' defined twice");
       classes_[name] = classes_.at(parent);
     }
     for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
@@ -244,7 +255,8 @@ class Parser {
         classes_[name][std::string(kind)][a->Name()] = {a->Value(), c->GetLineNum()};
       }
     }
-    for (const XMLElement* c = e->FirstChildElement("default"); c; c = c->NextSiblingElement("default")) {
+    for (const XMLElement* c = e->FirstChildElement("default"); c;
+         c = c->NextSiblingElement("default")) {
       if (!c->Attribute("class")) fail(c->GetLineNum(), "nested <default> without 'class'");
       parse_default(c, name);
     }
@@ -272,20 +284,29 @@ class Parser {
     if (const char* n = e->Attribute("name")) g.name = n;
     const Value type = value(e, cls, "type");
     const std::string_view t = type.text ? type.text : "sphere";  // MuJoCo's default type
-    if (t == "sphere") g.type = GeomType::sphere;
-    else if (t == "capsule") g.type = GeomType::capsule;
-    else if (t == "cylinder") g.type = GeomType::cylinder;
-    else if (t == "box") g.type = GeomType::box;
-    else if (t == "plane") g.type = GeomType::plane;
-    else fail(type.line, "unsupported geom type '" + std::string(t) + "'");
-    if (g.type == GeomType::plane && !in_world) fail(g.line, "a plane geom must belong to the world body");
+    if (t == "sphere")
+      g.type = GeomType::sphere;
+    else if (t == "capsule")
+      g.type = GeomType::capsule;
+    else if (t == "cylinder")
+      g.type = GeomType::cylinder;
+    else if (t == "box")
+      g.type = GeomType::box;
+    else if (t == "plane")
+      g.type = GeomType::plane;
+    else
+      fail(type.line, "unsupported geom type '" + std::string(t) + "'");
+    if (g.type == GeomType::plane && !in_world)
+      fail(g.line, "a plane geom must belong to the world body");
 
     const Value size = value(e, cls, "size");
     const Value fromto = value(e, cls, "fromto");
     const Value pos = value(e, cls, "pos");
     if (fromto.text) {
-      if (g.type != GeomType::capsule && g.type != GeomType::cylinder) fail(fromto.line, "'fromto' is only for capsules and cylinders");
-      if (pos.text || value(e, cls, "quat").text || value(e, cls, "euler").text || value(e, cls, "axisangle").text) {
+      if (g.type != GeomType::capsule && g.type != GeomType::cylinder)
+        fail(fromto.line, "'fromto' is only for capsules and cylinders");
+      if (pos.text || value(e, cls, "quat").text || value(e, cls, "euler").text ||
+          value(e, cls, "axisangle").text) {
         fail(g.line, "'fromto' replaces pos and orientation; give one or the other");
       }
       const auto f = numbers(fromto, "fromto", 6, 6);
@@ -301,17 +322,22 @@ class Parser {
     if (g.type != GeomType::plane) {
       if (!size.text) fail(g.line, "geom needs a 'size'");
       switch (g.type) {
-        case GeomType::sphere: g.radius = numbers(size, "size", 1, 1)[0]; break;
-        case GeomType::box: g.half_extents = vec3(size, "size"); break;
+        case GeomType::sphere:
+          g.radius = numbers(size, "size", 1, 1)[0];
+          break;
+        case GeomType::box:
+          g.half_extents = vec3(size, "size");
+          break;
         default: {
           const auto s = numbers(size, "size", g.from_to ? 1 : 2, 2);
           g.radius = s[0];
           if (!g.from_to) g.half_length = s[1];
         }
       }
-      const double smallest = g.type == GeomType::box
-                                  ? std::min({g.half_extents.x(), g.half_extents.y(), g.half_extents.z()})
-                                  : g.radius;
+      const double smallest =
+          g.type == GeomType::box
+              ? std::min({g.half_extents.x(), g.half_extents.y(), g.half_extents.z()})
+              : g.radius;
       if (!(smallest > 0.0) || g.half_length < 0.0) fail(size.line, "geom sizes must be positive");
     }
     if (const Value f = value(e, cls, "friction"); f.text) {
@@ -319,10 +345,13 @@ class Parser {
       if (g.friction < 0.0) fail(f.line, "friction must not be negative");
     }
     if (const Value c = value(e, cls, "contype"); c.text) g.contype = integer(c, "contype");
-    if (const Value c = value(e, cls, "conaffinity"); c.text) g.conaffinity = integer(c, "conaffinity");
+    if (const Value c = value(e, cls, "conaffinity"); c.text)
+      g.conaffinity = integer(c, "conaffinity");
     if (const Value c = value(e, cls, "condim"); c.text) {
       const int condim = integer(c, "condim");
-      if (condim != 1 && condim != 3) fail(c.line, "unsupported condim " + std::to_string(condim) + " (1 or 3: no torsional or rolling friction)");
+      if (condim != 1 && condim != 3)
+        fail(c.line, "unsupported condim " + std::to_string(condim) +
+                         " (1 or 3: no torsional or rolling friction)");
     }
     return g;
   }
@@ -333,9 +362,12 @@ class Parser {
     if (const char* n = e->Attribute("name")) j.name = n;
     const Value type = value(e, cls, "type");
     const std::string_view t = type.text ? type.text : "hinge";  // MuJoCo's default type
-    if (t == "hinge") j.type = JointType::hinge;
-    else if (t == "slide") j.type = JointType::slide;
-    else fail(type.line, "unsupported joint type '" + std::string(t) + "'");
+    if (t == "hinge")
+      j.type = JointType::hinge;
+    else if (t == "slide")
+      j.type = JointType::slide;
+    else
+      fail(type.line, "unsupported joint type '" + std::string(t) + "'");
     if (const Value p = value(e, cls, "pos"); p.text) j.pos = vec3(p, "pos");
     if (const Value a = value(e, cls, "axis"); a.text) {
       j.axis = vec3(a, "axis");
@@ -345,7 +377,8 @@ class Parser {
     const Value range = value(e, cls, "range");
     const Value limited = value(e, cls, "limited");
     const std::string_view lim = limited.text ? limited.text : "auto";
-    if (lim != "true" && lim != "false" && lim != "auto") fail(limited.line, "limited must be true, false or auto");
+    if (lim != "true" && lim != "false" && lim != "auto")
+      fail(limited.line, "limited must be true, false or auto");
     j.limited = lim == "true" || (lim == "auto" && range.text != nullptr);
     if (j.limited) {
       if (!range.text) fail(j.line, "limited joint without 'range'");
@@ -361,7 +394,8 @@ class Parser {
     check_attributes(e);
     std::string cls = inherited;
     if (const char* c = e->Attribute("childclass")) {
-      if (!classes_.contains(c)) fail(e->GetLineNum(), std::string("unknown default class '") + c + "'");
+      if (!classes_.contains(c))
+        fail(e->GetLineNum(), std::string("unknown default class '") + c + "'");
       cls = c;
     }
     const int index = static_cast<int>(model_.bodies.size());
@@ -372,7 +406,8 @@ class Parser {
       b.parent = parent;
       b.name = e->Attribute("name") ? e->Attribute("name") : "body" + std::to_string(index);
       for (const Body& other : model_.bodies) {
-        if (&other != &b && other.name == b.name) fail(b.line, "second body named '" + b.name + "'");
+        if (&other != &b && other.name == b.name)
+          fail(b.line, "second body named '" + b.name + "'");
       }
       if (const char* p = e->Attribute("pos")) b.frame.setOrigin(vec3({p, b.line}, "pos"));
       b.frame.setRotation(orientation(e, cls, false));
@@ -395,11 +430,15 @@ class Parser {
         const std::string jcls = class_of(c, cls);
         const Value type = value(c, jcls, "type");
         if (type.text && std::string_view(type.text) == "free") {
-          if (parent != -1) fail(c->GetLineNum(), "a free joint is only allowed on a child of the world");
-          if (!b.joints.empty() || b.free) fail(c->GetLineNum(), "a free joint must be the body's only joint");
+          if (parent != -1)
+            fail(c->GetLineNum(), "a free joint is only allowed on a child of the world");
+          if (!b.joints.empty() || b.free)
+            fail(c->GetLineNum(), "a free joint must be the body's only joint");
           for (const tinyxml2::XMLAttribute* a = c->FirstAttribute(); a; a = a->Next()) {
             const std::string_view an = a->Name();
-            if (an != "name" && an != "type") fail(c->GetLineNum(), "unsupported attribute '" + std::string(an) + "' of a free joint");
+            if (an != "name" && an != "type")
+              fail(c->GetLineNum(),
+                   "unsupported attribute '" + std::string(an) + "' of a free joint");
           }
           b.free = true;
         } else {
@@ -420,12 +459,14 @@ class Parser {
           mass_given = true;
         }
         if (const char* d = c->Attribute("diaginertia")) {
-          if (inertia_from_geom_) fail(c->GetLineNum(), "'diaginertia' needs <compiler inertiafromgeom=\"false\">");
+          if (inertia_from_geom_)
+            fail(c->GetLineNum(), "'diaginertia' needs <compiler inertiafromgeom=\"false\">");
           b.inertia = vec3({d, c->GetLineNum()}, "diaginertia");
           b.has_inertia = true;
         }
         if (!inertia_from_geom_ && (!mass_given || !b.has_inertia)) {
-          fail(c->GetLineNum(), "with inertiafromgeom=\"false\" <inertial> needs mass and diaginertia");
+          fail(c->GetLineNum(),
+               "with inertiafromgeom=\"false\" <inertial> needs mass and diaginertia");
         }
       } else if (n == "body") {
         children.push_back(c);
@@ -434,7 +475,8 @@ class Parser {
       }
     }
     Body& b = model_.bodies[index];
-    if (!inertia_from_geom_ && !inertial_seen) fail(b.line, "with inertiafromgeom=\"false\" every body needs <inertial>");
+    if (!inertia_from_geom_ && !inertial_seen)
+      fail(b.line, "with inertiafromgeom=\"false\" every body needs <inertial>");
     if (!mass_given) {
       double volume = 0.0;
       for (const Geom& g : b.geoms) volume += g.volume();
@@ -461,7 +503,8 @@ class Parser {
         m.ctrl_high = x[1];
       }
       if (const Value l = value(c, cls, "ctrllimited"); l.text && !is_true(l.text)) {
-        fail(l.line, "unsupported ctrllimited='" + std::string(l.text) + "' (controls are always clipped to ctrlrange)");
+        fail(l.line, "unsupported ctrllimited='" + std::string(l.text) +
+                         "' (controls are always clipped to ctrlrange)");
       }
       motor_lines_.push_back(c->GetLineNum());
       model_.motors.push_back(std::move(m));
@@ -484,7 +527,8 @@ class Parser {
       Motor& m = model_.motors[i];
       const auto it = joints.find(m.joint);
       if (it == joints.end()) fail(motor_lines_[i], "motor drives unknown joint '" + m.joint + "'");
-      if (!driven.insert(m.joint).second) fail(motor_lines_[i], "second motor on joint '" + m.joint + "'");
+      if (!driven.insert(m.joint).second)
+        fail(motor_lines_[i], "second motor on joint '" + m.joint + "'");
       m.body = it->second.first;
       m.joint_index = it->second.second;
     }
@@ -515,12 +559,16 @@ class Parser {
 double Geom::volume() const {
   const double pi = std::numbers::pi;
   switch (type) {
-    case GeomType::sphere: return 4.0 / 3.0 * pi * radius * radius * radius;
+    case GeomType::sphere:
+      return 4.0 / 3.0 * pi * radius * radius * radius;
     case GeomType::capsule:
       return 4.0 / 3.0 * pi * radius * radius * radius + pi * radius * radius * 2.0 * half_length;
-    case GeomType::cylinder: return pi * radius * radius * 2.0 * half_length;
-    case GeomType::box: return 8.0 * half_extents.x() * half_extents.y() * half_extents.z();
-    case GeomType::plane: return 0.0;
+    case GeomType::cylinder:
+      return pi * radius * radius * 2.0 * half_length;
+    case GeomType::box:
+      return 8.0 * half_extents.x() * half_extents.y() * half_extents.z();
+    case GeomType::plane:
+      return 0.0;
   }
   return 0.0;
 }
@@ -541,8 +589,8 @@ double Model::total_mass() const {
 Model parse(std::string_view xml, const std::string& source) {
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
-    throw ModelError(source + ":" + std::to_string(doc.ErrorLineNum()) +
-                     ": malformed XML (" + doc.ErrorName() + ")");
+    throw ModelError(source + ":" + std::to_string(doc.ErrorLineNum()) + ": malformed XML (" +
+                     doc.ErrorName() + ")");
   }
   return Parser(source).run(doc);
 }

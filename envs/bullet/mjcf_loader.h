@@ -47,19 +47,20 @@ enum class GeomType { sphere, capsule, cylinder, box, plane };
 
 /// One collision geom, in the frame of its body.
 struct Geom {
-  std::string name;        ///< Name, may be empty.
+  std::string name;                  ///< Name, may be empty.
   GeomType type = GeomType::sphere;  ///< Shape.
-  btTransform frame = btTransform::getIdentity();  ///< Geom frame in the body frame (not for fromto).
-  bool from_to = false;    ///< Capsule or cylinder given by its segment's end points.
-  btVector3 from{0, 0, 0};  ///< Segment start in the body frame (from_to only).
-  btVector3 to{0, 0, 0};    ///< Segment end in the body frame (from_to only).
-  double radius = 0.0;      ///< Sphere, capsule and cylinder radius (m).
-  double half_length = 0.0;  ///< Half length of a capsule's or cylinder's segment (m).
+  btTransform frame =
+      btTransform::getIdentity();   ///< Geom frame in the body frame (not for fromto).
+  bool from_to = false;             ///< Capsule or cylinder given by its segment's end points.
+  btVector3 from{0, 0, 0};          ///< Segment start in the body frame (from_to only).
+  btVector3 to{0, 0, 0};            ///< Segment end in the body frame (from_to only).
+  double radius = 0.0;              ///< Sphere, capsule and cylinder radius (m).
+  double half_length = 0.0;         ///< Half length of a capsule's or cylinder's segment (m).
   btVector3 half_extents{0, 0, 0};  ///< Box half sizes (m).
-  double friction = 0.5;    ///< Lateral friction coefficient.
-  int contype = 1;          ///< Collision group bits.
-  int conaffinity = 1;      ///< Collision mask bits.
-  int line = 0;             ///< Line in the model file.
+  double friction = 0.5;            ///< Lateral friction coefficient.
+  int contype = 1;                  ///< Collision group bits.
+  int conaffinity = 1;              ///< Collision mask bits.
+  int line = 0;                     ///< Line in the model file.
 
   /// Volume in m³ (plane: 0).
   [[nodiscard]] double volume() const;
@@ -70,45 +71,45 @@ enum class JointType { hinge, slide };
 
 /// A hinge or slide joint between a body and its parent, in the body frame.
 struct Joint {
-  std::string name;      ///< Name (unique in the model).
+  std::string name;                   ///< Name (unique in the model).
   JointType type = JointType::hinge;  ///< Hinge (rad) or slide (m).
-  btVector3 pos{0, 0, 0};   ///< Pivot in the body frame.
-  btVector3 axis{0, 0, 1};  ///< Unit axis in the body frame.
-  bool limited = false;  ///< Whether [lower, upper] is enforced.
-  double lower = 0.0;    ///< Lower limit (rad or m).
-  double upper = 0.0;    ///< Upper limit (rad or m).
-  int line = 0;          ///< Line in the model file.
+  btVector3 pos{0, 0, 0};             ///< Pivot in the body frame.
+  btVector3 axis{0, 0, 1};            ///< Unit axis in the body frame.
+  bool limited = false;               ///< Whether [lower, upper] is enforced.
+  double lower = 0.0;                 ///< Lower limit (rad or m).
+  double upper = 0.0;                 ///< Upper limit (rad or m).
+  int line = 0;                       ///< Line in the model file.
 };
 
 /// A body: its frame relative to its parent, its joints, geoms and mass.
 struct Body {
-  std::string name;   ///< Name (unique in the model).
-  int parent = -1;    ///< Index of the parent body, -1 for a child of the world.
+  std::string name;  ///< Name (unique in the model).
+  int parent = -1;   ///< Index of the parent body, -1 for a child of the world.
   btTransform frame = btTransform::getIdentity();  ///< Body frame in the parent's frame.
-  std::vector<Joint> joints;  ///< Joints to the parent, in file order (none: welded).
-  bool free = false;  ///< Root body with a free joint (floating base).
-  std::vector<Geom> geoms;    ///< Collision geoms.
-  double mass = 0.0;  ///< Mass (kg).
-  btVector3 com{0, 0, 0};  ///< Centre of mass in the body frame.
-  bool has_inertia = false;  ///< True when `diaginertia` gives `inertia`.
+  std::vector<Joint> joints;   ///< Joints to the parent, in file order (none: welded).
+  bool free = false;           ///< Root body with a free joint (floating base).
+  std::vector<Geom> geoms;     ///< Collision geoms.
+  double mass = 0.0;           ///< Mass (kg).
+  btVector3 com{0, 0, 0};      ///< Centre of mass in the body frame.
+  bool has_inertia = false;    ///< True when `diaginertia` gives `inertia`.
   btVector3 inertia{0, 0, 0};  ///< Principal inertia at the COM (only with has_inertia).
-  int line = 0;  ///< Line in the model file.
+  int line = 0;                ///< Line in the model file.
 };
 
 /// A torque (or force) motor on one joint.
 struct Motor {
-  std::string joint;    ///< Name of the driven joint.
-  int body = -1;        ///< Index of the joint's body.
-  int joint_index = -1;  ///< Index of the joint within that body.
-  double gear = 1.0;    ///< Torque per unit of control (N·m or N).
-  double ctrl_low = -1.0;   ///< Lower control bound.
-  double ctrl_high = 1.0;   ///< Upper control bound.
+  std::string joint;       ///< Name of the driven joint.
+  int body = -1;           ///< Index of the joint's body.
+  int joint_index = -1;    ///< Index of the joint within that body.
+  double gear = 1.0;       ///< Torque per unit of control (N·m or N).
+  double ctrl_low = -1.0;  ///< Lower control bound.
+  double ctrl_high = 1.0;  ///< Upper control bound.
 };
 
 /// A loaded model: bodies in file order (every parent before its children).
 struct Model {
-  std::string name;    ///< The `model` attribute.
-  std::string source;  ///< File name (or label) used in messages.
+  std::string name;               ///< The `model` attribute.
+  std::string source;             ///< File name (or label) used in messages.
   std::vector<Body> bodies;       ///< Bodies, depth first in file order.
   std::vector<Geom> world_geoms;  ///< Geoms of the world body (static).
   std::vector<Motor> motors;      ///< Actuators, in file order.

@@ -41,14 +41,17 @@ std::string point(const btVector3& v) {
 
 std::string describe_geom(const mjcf::Geom& g) {
   switch (g.type) {
-    case mjcf::GeomType::sphere: return "sphere r=" + number(g.radius);
+    case mjcf::GeomType::sphere:
+      return "sphere r=" + number(g.radius);
     case mjcf::GeomType::box:
-      return "box " + number(2 * g.half_extents.x()) + " x " + number(2 * g.half_extents.y()) + " x " +
-             number(2 * g.half_extents.z());
-    case mjcf::GeomType::plane: return "plane";
+      return "box " + number(2 * g.half_extents.x()) + " x " + number(2 * g.half_extents.y()) +
+             " x " + number(2 * g.half_extents.z());
+    case mjcf::GeomType::plane:
+      return "plane";
     case mjcf::GeomType::capsule:
     case mjcf::GeomType::cylinder: {
-      std::string s = (g.type == mjcf::GeomType::capsule ? "capsule r=" : "cylinder r=") + number(g.radius);
+      std::string s =
+          (g.type == mjcf::GeomType::capsule ? "capsule r=" : "cylinder r=") + number(g.radius);
       if (g.from_to) return s + " from " + point(g.from) + " to " + point(g.to);
       return s + " length=" + number(2 * g.half_length) + " at " + point(g.frame.getOrigin());
     }
@@ -62,13 +65,13 @@ std::string describe_geom(const mjcf::Geom& g) {
 struct MultibodyWorld::LinkPlan {
   enum class Kind { fixed_base, floating_base, fixed, revolute, prismatic };
   Kind kind = Kind::fixed;
-  int parent = -1;           // btMultiBody index of the parent (-1: base)
-  int body = -1;             // model body carried (collider, mass), -1 for a massless joint link
+  int parent = -1;  // btMultiBody index of the parent (-1: base)
+  int body = -1;    // model body carried (collider, mass), -1 for a massless joint link
   double mass = 0.0;
   btVector3 inertia{0, 0, 0};
   btTransform com_world = btTransform::getIdentity();  // COM frame in the reference pose
   btQuaternion rot_parent_to_this = btQuaternion::getIdentity();
-  btVector3 axis{0, 0, 1};              // in this link's COM frame
+  btVector3 axis{0, 0, 1};                 // in this link's COM frame
   btVector3 parent_com_to_pivot{0, 0, 0};  // in the parent's COM frame
   btVector3 pivot_to_com{0, 0, 0};         // in this link's COM frame
 };
@@ -118,17 +121,22 @@ MultibodyWorld::~MultibodyWorld() = default;
 void MultibodyWorld::plan(const mjcf::Model& model) {
   const int n = static_cast<int>(model.bodies.size());
   int roots = 0;
-  for (const auto& b : model.bodies) roots += b.parent == -1;
-  if (roots != 1) {
-    throw mjcf::ModelError(model.source + ":1: the world holds one robot: expected 1 body in <worldbody>, found " +
-                           std::to_string(roots));
+  for (const auto& b : model.bodies) {
+    if (b.parent != -1) continue;
+    // One robot per world: a second child of the world is refused where it starts.
+    if (++roots == 2) {
+      throw mjcf::ModelError(model.source + ":" + std::to_string(b.line) +
+                             ": the world holds one robot: a second body in <worldbody>");
+    }
   }
+  if (roots == 0) throw mjcf::ModelError(model.source + ":1: no body in <worldbody>");
 
   // Reference pose of every body frame and COM frame in the world.
   std::vector<btTransform> body_world(n), com_world(n);
   for (int b = 0; b < n; ++b) {
     const auto& body = model.bodies[b];
-    body_world[b] = (body.parent >= 0 ? body_world[body.parent] : btTransform::getIdentity()) * body.frame;
+    body_world[b] =
+        (body.parent >= 0 ? body_world[body.parent] : btTransform::getIdentity()) * body.frame;
     com_world[b] = body_world[b] * btTransform(btQuaternion::getIdentity(), body.com);
   }
 
@@ -149,8 +157,12 @@ void MultibodyWorld::plan(const mjcf::Model& model) {
         btTransform local = g.frame;
         if (g.from_to) local = btTransform::getIdentity();
         switch (g.type) {
-          case mjcf::GeomType::sphere: shape = std::make_unique<btSphereShape>(g.radius); break;
-          case mjcf::GeomType::box: shape = std::make_unique<btBoxShape>(g.half_extents); break;
+          case mjcf::GeomType::sphere:
+            shape = std::make_unique<btSphereShape>(g.radius);
+            break;
+          case mjcf::GeomType::box:
+            shape = std::make_unique<btBoxShape>(g.half_extents);
+            break;
           case mjcf::GeomType::capsule:
             if (g.from_to) {
               const btVector3 ends[2] = {g.from, g.to};
@@ -161,13 +173,15 @@ void MultibodyWorld::plan(const mjcf::Model& model) {
             }
             break;
           case mjcf::GeomType::cylinder: {
-            auto cylinder = std::make_unique<btCylinderShapeZ>(btVector3(g.radius, g.radius, g.half_length));
+            auto cylinder =
+                std::make_unique<btCylinderShapeZ>(btVector3(g.radius, g.radius, g.half_length));
             if (g.from_to) {
               // A segment's cylinder: its z axis turned onto the segment, inside its own compound.
               const btVector3 dir = (g.to - g.from).normalized();
               auto inner = std::make_unique<btCompoundShape>();
-              inner->addChildShape(btTransform(shortestArcQuat(btVector3(0, 0, 1), dir), 0.5 * (g.from + g.to)),
-                                   cylinder.get());
+              inner->addChildShape(
+                  btTransform(shortestArcQuat(btVector3(0, 0, 1), dir), 0.5 * (g.from + g.to)),
+                  cylinder.get());
               shapes_.push_back(std::move(cylinder));
               shape = std::move(inner);
             } else {
@@ -175,14 +189,16 @@ void MultibodyWorld::plan(const mjcf::Model& model) {
             }
             break;
           }
-          case mjcf::GeomType::plane: break;  // the loader keeps planes in the world body
+          case mjcf::GeomType::plane:
+            break;  // the loader keeps planes in the world body
         }
         compound->addChildShape(to_com * local, shape.get());
         shapes_.push_back(std::move(shape));
         info.shape += (info.shape.empty() ? "" : " + ") + describe_geom(g);
       }
       btCollisionShape* link_shape = compound.get();
-      if (compound->getNumChildShapes() == 1 && compound->getChildTransform(0) == btTransform::getIdentity()) {
+      if (compound->getNumChildShapes() == 1 &&
+          compound->getChildTransform(0) == btTransform::getIdentity()) {
         link_shape = compound->getChildShape(0);
       }
       body_shape_[b] = link_shape;
@@ -226,7 +242,8 @@ void MultibodyWorld::plan(const mjcf::Model& model) {
       const btQuaternion q_this = link.com_world.getRotation();
       link.parent = parent;
       link.rot_parent_to_this = q_this.inverse() * q_parent;
-      link.parent_com_to_pivot = quatRotate(q_parent.inverse(), pivot_world - up.com_world.getOrigin());
+      link.parent_com_to_pivot =
+          quatRotate(q_parent.inverse(), pivot_world - up.com_world.getOrigin());
       link.pivot_to_com = quatRotate(q_this.inverse(), link.com_world.getOrigin() - pivot_world);
       links_.push_back(link);
       parent = static_cast<int>(links_.size()) - 2;
@@ -245,7 +262,8 @@ void MultibodyWorld::plan(const mjcf::Model& model) {
       const bool last = j + 1 == body.joints.size();
       const btVector3 pivot = body_world[b] * joint.pos;
       LinkPlan link;
-      link.kind = joint.type == mjcf::JointType::hinge ? LinkPlan::Kind::revolute : LinkPlan::Kind::prismatic;
+      link.kind = joint.type == mjcf::JointType::hinge ? LinkPlan::Kind::revolute
+                                                       : LinkPlan::Kind::prismatic;
       if (last) {
         link.body = b;
         link.mass = body.mass;
@@ -254,9 +272,11 @@ void MultibodyWorld::plan(const mjcf::Model& model) {
       } else {
         link.com_world = btTransform(body_world[b].getRotation(), pivot);
       }
-      link.axis = quatRotate(link.com_world.getRotation().inverse(), quatRotate(body_world[b].getRotation(), joint.axis));
+      link.axis = quatRotate(link.com_world.getRotation().inverse(),
+                             quatRotate(body_world[b].getRotation(), joint.axis));
       add_link(link, pivot);
-      joints_.push_back({joint.name, joint.type, b, parent, joint.limited, joint.lower, joint.upper});
+      joints_.push_back(
+          {joint.name, joint.type, b, parent, joint.limited, joint.lower, joint.upper});
       joint_pivot_local_.push_back(-links_.back().pivot_to_com);
     }
     body_link[b] = parent;
@@ -293,8 +313,8 @@ void MultibodyWorld::reset() {
   world.setInternalTickCallback(&MultibodyWorld::before_substep, this, true);
 
   // Static world: the ground plane and the model's world geoms.
-  auto add_static = [&](std::unique_ptr<btCollisionShape> shape, const btTransform& at, double friction,
-                        double restitution, int group, int mask) {
+  auto add_static = [&](std::unique_ptr<btCollisionShape> shape, const btTransform& at,
+                        double friction, double restitution, int group, int mask) {
     auto object = std::make_unique<btCollisionObject>();
     object->setCollisionShape(shape.get());
     object->setWorldTransform(at);
@@ -308,22 +328,32 @@ void MultibodyWorld::reset() {
   const int static_group = btBroadphaseProxy::StaticFilter;
   const int static_mask = btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter;
   if (settings_.ground) {
-    add_static(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btTransform::getIdentity(),
-               settings_.ground_friction, settings_.ground_restitution, static_group, static_mask);
+    add_static(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0),
+               btTransform::getIdentity(), settings_.ground_friction, settings_.ground_restitution,
+               static_group, static_mask);
   }
   for (const auto& g : model_->world_geoms) {
     std::unique_ptr<btCollisionShape> shape;
     switch (g.type) {
-      case mjcf::GeomType::plane: shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0); break;
-      case mjcf::GeomType::sphere: shape = std::make_unique<btSphereShape>(g.radius); break;
-      case mjcf::GeomType::box: shape = std::make_unique<btBoxShape>(g.half_extents); break;
-      case mjcf::GeomType::capsule: shape = std::make_unique<btCapsuleShapeZ>(g.radius, 2 * g.half_length); break;
+      case mjcf::GeomType::plane:
+        shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
+        break;
+      case mjcf::GeomType::sphere:
+        shape = std::make_unique<btSphereShape>(g.radius);
+        break;
+      case mjcf::GeomType::box:
+        shape = std::make_unique<btBoxShape>(g.half_extents);
+        break;
+      case mjcf::GeomType::capsule:
+        shape = std::make_unique<btCapsuleShapeZ>(g.radius, 2 * g.half_length);
+        break;
       case mjcf::GeomType::cylinder:
         shape = std::make_unique<btCylinderShapeZ>(btVector3(g.radius, g.radius, g.half_length));
         break;
     }
     btTransform at = g.frame;
-    if (g.from_to) at.setRotation(shortestArcQuat(btVector3(0, 0, 1), (g.to - g.from).normalized()));
+    if (g.from_to)
+      at.setRotation(shortestArcQuat(btVector3(0, 0, 1), (g.to - g.from).normalized()));
     add_static(std::move(shape), at, g.friction, 0.0, g.contype, g.conaffinity);
   }
 
@@ -340,17 +370,19 @@ void MultibodyWorld::reset() {
     const LinkPlan& l = links_[i + 1];
     switch (l.kind) {
       case LinkPlan::Kind::fixed:
-        mb.setupFixed(i, l.mass, l.inertia, l.parent, l.rot_parent_to_this, l.parent_com_to_pivot, l.pivot_to_com);
+        mb.setupFixed(i, l.mass, l.inertia, l.parent, l.rot_parent_to_this, l.parent_com_to_pivot,
+                      l.pivot_to_com);
         break;
       case LinkPlan::Kind::revolute:
-        mb.setupRevolute(i, l.mass, l.inertia, l.parent, l.rot_parent_to_this, l.axis, l.parent_com_to_pivot,
-                         l.pivot_to_com, true);
+        mb.setupRevolute(i, l.mass, l.inertia, l.parent, l.rot_parent_to_this, l.axis,
+                         l.parent_com_to_pivot, l.pivot_to_com, true);
         break;
       case LinkPlan::Kind::prismatic:
-        mb.setupPrismatic(i, l.mass, l.inertia, l.parent, l.rot_parent_to_this, l.axis, l.parent_com_to_pivot,
-                          l.pivot_to_com, true);
+        mb.setupPrismatic(i, l.mass, l.inertia, l.parent, l.rot_parent_to_this, l.axis,
+                          l.parent_com_to_pivot, l.pivot_to_com, true);
         break;
-      default: break;
+      default:
+        break;
     }
     mb.getLink(i).m_flags |= BT_MULTIBODYLINKFLAGS_DISABLE_ALL_PARENT_COLLISION;
   }
@@ -368,7 +400,9 @@ void MultibodyWorld::reset() {
     collider->setFriction(last.friction);
     collider->setRestitution(0.0);
     const bool is_static = link == -1 && base.kind == LinkPlan::Kind::fixed_base;
-    if (is_static) collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    if (is_static)
+      collider->setCollisionFlags(collider->getCollisionFlags() |
+                                  btCollisionObject::CF_STATIC_OBJECT);
     world.addCollisionObject(collider.get(), last.contype, last.conaffinity);
     if (link == -1) {
       mb.setBaseCollider(collider.get());
@@ -439,14 +473,19 @@ void MultibodyWorld::update_ground_contacts() {
     const btMultiBodyLinkCollider* robot = a ? a : b;
     if (robot == nullptr || (a && b)) continue;
     for (std::size_t body = 0; body < bodies_.size(); ++body) {
-      if (bodies_[body].link == robot->m_link && body_shape_[body] != nullptr) ground_contact_[body] = 1;
+      if (bodies_[body].link == robot->m_link && body_shape_[body] != nullptr)
+        ground_contact_[body] = 1;
     }
   }
 }
 
-double MultibodyWorld::joint_position(int j) const { return dynamics_->body->getJointPos(joints_.at(j).link); }
+double MultibodyWorld::joint_position(int j) const {
+  return dynamics_->body->getJointPos(joints_.at(j).link);
+}
 
-double MultibodyWorld::joint_velocity(int j) const { return dynamics_->body->getJointVel(joints_.at(j).link); }
+double MultibodyWorld::joint_velocity(int j) const {
+  return dynamics_->body->getJointVel(joints_.at(j).link);
+}
 
 btTransform MultibodyWorld::com_transform(int b) const {
   const btMultiBody& mb = *dynamics_->body;

@@ -21,35 +21,35 @@ namespace aerl {
 
 /// Physics settings; the defaults are PyBullet's locomotion scene (pybullet_envs).
 struct WorldSettings {
-  double gravity = 9.8;            ///< Downward acceleration (m/s²).
-  double control_dt = 0.0165;      ///< Duration of one control step (s).
-  int substeps = 4;                ///< Fixed substeps of control_dt / substeps per control step.
-  int solver_iterations = 5;       ///< Sequential-impulse iterations per substep.
-  double contact_erp = 0.9;        ///< Error reduction of contacts (PyBullet's default contact ERP).
-  double damping = 0.04;           ///< btMultiBody linear and angular damping (Bullet's default).
-  bool ground = true;              ///< Whether there is a ground plane at z = 0.
-  double ground_friction = 0.8;    ///< Lateral friction of the ground (combined by product).
-  double ground_restitution = 0.5; ///< Restitution of the ground (combined by product).
+  double gravity = 9.8;          ///< Downward acceleration (m/s²).
+  double control_dt = 0.0165;    ///< Duration of one control step (s).
+  int substeps = 4;              ///< Fixed substeps of control_dt / substeps per control step.
+  int solver_iterations = 5;     ///< Sequential-impulse iterations per substep.
+  double contact_erp = 0.9;      ///< Error reduction of contacts (PyBullet's default contact ERP).
+  double damping = 0.04;         ///< btMultiBody linear and angular damping (Bullet's default).
+  bool ground = true;            ///< Whether there is a ground plane at z = 0.
+  double ground_friction = 0.8;  ///< Lateral friction of the ground (combined by product).
+  double ground_restitution = 0.5;  ///< Restitution of the ground (combined by product).
 };
 
 /// What the world made of one model body.
 struct BodyInfo {
-  std::string name;       ///< The body's name.
-  int link = -1;          ///< Its btMultiBody link, -1 for the base.
-  double mass = 0.0;      ///< Mass (kg).
+  std::string name;            ///< The body's name.
+  int link = -1;               ///< Its btMultiBody link, -1 for the base.
+  double mass = 0.0;           ///< Mass (kg).
   btVector3 inertia{0, 0, 0};  ///< Principal inertia at the COM, in the body frame (kg·m²).
-  std::string shape;      ///< Its geoms in words, e.g. "capsule r=0.05 length=0.4".
+  std::string shape;           ///< Its geoms in words, e.g. "capsule r=0.05 length=0.4".
 };
 
 /// What the world made of one model joint.
 struct JointInfo {
-  std::string name;       ///< The joint's name.
+  std::string name;                               ///< The joint's name.
   mjcf::JointType type = mjcf::JointType::hinge;  ///< Hinge or slide.
-  int body = -1;          ///< Index of the body it moves.
-  int link = -1;          ///< Its btMultiBody link (whose parent joint it is).
-  bool limited = false;   ///< Whether a limit constraint holds it in [lower, upper].
-  double lower = 0.0;     ///< Lower limit (rad or m).
-  double upper = 0.0;     ///< Upper limit (rad or m).
+  int body = -1;                                  ///< Index of the body it moves.
+  int link = -1;         ///< Its btMultiBody link (whose parent joint it is).
+  bool limited = false;  ///< Whether a limit constraint holds it in [lower, upper].
+  double lower = 0.0;    ///< Lower limit (rad or m).
+  double upper = 0.0;    ///< Upper limit (rad or m).
 };
 
 /// One robot (an mjcf::Model) in a btMultiBodyDynamicsWorld, with PyBullet's import and scene
@@ -110,7 +110,8 @@ class MultibodyWorld {
   [[nodiscard]] btVector3 com_velocity(int b) const;
   /// World position of joint `j`'s pivot, carried by the moving side.
   [[nodiscard]] btVector3 joint_pivot(int j) const;
-  /// Whether body `b` had a contact point with the ground (any static world geom) after the last step.
+  /// Whether body `b` had a contact point with the ground (any static world geom) after the last
+  /// step.
   [[nodiscard]] bool touches_ground(int b) const { return ground_contact_[b]; }
 
   /// The multibody (for tests and baselines).
@@ -131,10 +132,10 @@ class MultibodyWorld {
   WorldSettings settings_;
   std::vector<BodyInfo> bodies_;
   std::vector<JointInfo> joints_;
-  std::vector<LinkPlan> links_;   // links_[0] is the base
+  std::vector<LinkPlan> links_;                            // links_[0] is the base
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;  // owned, shared by every rebuild
-  std::vector<btCollisionShape*> body_shape_;  // per body, null when it has no geom
-  std::vector<btVector3> joint_pivot_local_;   // per joint, in its link's COM frame
+  std::vector<btCollisionShape*> body_shape_;              // per body, null when it has no geom
+  std::vector<btVector3> joint_pivot_local_;               // per joint, in its link's COM frame
   std::vector<char> ground_contact_;
   SubstepHook hook_;
   int substep_ = 0;

@@ -21,10 +21,12 @@ WorldSettings swimmer_world() {
 }  // namespace
 
 Swimmer::Swimmer() : Env(make_spec()) {
-  auto model = std::make_shared<const mjcf::Model>(mjcf::load_file(mjcf::models_dir() + "/swimmer.xml"));
+  auto model =
+      std::make_shared<const mjcf::Model>(mjcf::load_file(mjcf::models_dir() + "/swimmer.xml"));
   world_ = std::make_unique<MultibodyWorld>(model, swimmer_world());
   if (world_->joints().size() != 5 || model->motors.size() != 2) {
-    throw mjcf::ModelError(model->source + ": the swimmer needs 3 root joints, 2 hinges and 2 motors");
+    throw mjcf::ModelError(model->source +
+                           ": the swimmer needs 3 root joints, 2 hinges and 2 motors");
   }
   for (const mjcf::Motor& m : model->motors) {
     joints_.push_back(world_->joint_index(m.joint));
@@ -32,7 +34,8 @@ Swimmer::Swimmer() : Env(make_spec()) {
   }
   torques_.assign(world_->joints().size(), 0.0);
   drag_ = std::make_unique<FluidDrag>(*world_, kMedium);
-  world_->set_substep_hook([drag = drag_.get()](btMultiBody& body, int substep) { drag->apply(body, substep); });
+  world_->set_substep_hook(
+      [drag = drag_.get()](btMultiBody& body, int substep) { drag->apply(body, substep); });
 }
 
 Swimmer::~Swimmer() = default;
@@ -46,7 +49,8 @@ std::shared_ptr<const EnvSpec> Swimmer::make_spec() {
       .action_space = Box::uniform(2, -1.0f, 1.0f),
       .max_episode_steps = 1000,
       .reward_threshold = 360.0,
-      .out_of_box_actions = "clipped to [-1, 1] for the torques; the 1e-4·Σa² cost uses the unclipped action",
+      .out_of_box_actions =
+          "clipped to [-1, 1] for the torques; the 1e-4·Σa² cost uses the unclipped action",
   });
   return spec;
 }
@@ -54,7 +58,8 @@ std::shared_ptr<const EnvSpec> Swimmer::make_spec() {
 void Swimmer::observe(std::span<float> observation) const {
   const int n = static_cast<int>(world_->joints().size());
   for (int j = 2; j < n; ++j) observation[j - 2] = static_cast<float>(world_->joint_position(j));
-  for (int j = 0; j < n; ++j) observation[n - 2 + j] = static_cast<float>(world_->joint_velocity(j));
+  for (int j = 0; j < n; ++j)
+    observation[n - 2 + j] = static_cast<float>(world_->joint_velocity(j));
 }
 
 void Swimmer::do_reset(std::uint64_t seed, std::span<float> observation) {

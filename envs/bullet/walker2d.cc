@@ -23,6 +23,8 @@ std::shared_ptr<const EnvSpec> Walker2D::make_spec() {
   return spec;
 }
 
-double Walker2D::alive_bonus(double z, double pitch) const { return z > 0.8 && std::abs(pitch) < 1.0 ? 1.0 : -1.0; }
+double Walker2D::alive_bonus(double z, double pitch) const {
+  return z > 0.8 && std::abs(pitch) < 1.0 ? 1.0 : -1.0;
+}
 
 }  // namespace aerl

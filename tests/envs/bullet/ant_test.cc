@@ -29,7 +29,7 @@ TEST(AntTest, LinkMassesAreWhatTheGeometryImplies) {
   const auto& b = env.world().bodies();
   ASSERT_EQ(b.size(), 13u);
   EXPECT_NEAR(b[0].mass, 1000.0 * 4.0 / 3.0 * kPi * 0.25 * 0.25 * 0.25, 1e-9);  // torso sphere
-  EXPECT_EQ(b[0].link, -1);  // the floating base
+  EXPECT_EQ(b[0].link, -1);                                                     // the floating base
   EXPECT_FALSE(env.world().multibody()->hasFixedBase());
   for (int leg = 0; leg < 4; ++leg) {
     EXPECT_NEAR(b[1 + 3 * leg].mass, test::capsule_mass(0.08, 0.2 * std::sqrt(2.0)), 1e-9);
@@ -75,7 +75,8 @@ TEST(AntTest, FlippedOverItTerminates) {
   std::vector<float> obs(28), action(8, 0.0f);
   env.reset(4, obs);
   ankles_to_mid_range(env);
-  env.world().set_base_transform(btTransform(btQuaternion(btVector3(1, 0, 0), kPi), btVector3(0, 0, 0.6)));
+  env.world().set_base_transform(
+      btTransform(btQuaternion(btVector3(1, 0, 0), kPi), btVector3(0, 0, 0.6)));
   int t = 0;
   StepResult r;
   do {
@@ -91,7 +92,8 @@ TEST(AntTest, ObservationCarriesRollPitchAndTheHeadingRelativeToYaw) {
   env.reset(5, obs);
   ankles_to_mid_range(env);
   // Turned 90° left and rolled by 0.3 rad: the target at +x lies 90° to the right.
-  const btQuaternion turn = btQuaternion(btVector3(0, 0, 1), kPi / 2) * btQuaternion(btVector3(1, 0, 0), 0.3);
+  const btQuaternion turn =
+      btQuaternion(btVector3(0, 0, 1), kPi / 2) * btQuaternion(btVector3(1, 0, 0), 0.3);
   env.world().set_base_transform(btTransform(turn, btVector3(0, 0, 1.0)));
   env.step(action, obs);
   EXPECT_NEAR(obs[1], -1.0, 0.01);  // sin(angle to target - yaw)

@@ -37,9 +37,12 @@ TEST(FluidDragTest, QuadraticDragAlongTheLongAxisIsSmallerByTheBoxRatio) {
   // Viscous drag alone does not care about the direction.
   const FluidMedium syrup{.density = 0.0, .viscosity = 0.1};
   const double d = (1.2 + 0.2 + 0.2) / 3.0;
-  EXPECT_NEAR(inertia_box_drag(box, btVector3(0.5, 0, 0), zero, syrup).force.x(), -3 * std::numbers::pi * 0.1 * d * 0.5, 1e-12);
-  EXPECT_NEAR(inertia_box_drag(box, btVector3(0, 0.5, 0), zero, syrup).force.y(), -3 * std::numbers::pi * 0.1 * d * 0.5, 1e-12);
-  EXPECT_NEAR(inertia_box_drag(box, zero, btVector3(0, 0, 2), syrup).torque.z(), -std::numbers::pi * 0.1 * d * d * d * 2, 1e-12);
+  EXPECT_NEAR(inertia_box_drag(box, btVector3(0.5, 0, 0), zero, syrup).force.x(),
+              -3 * std::numbers::pi * 0.1 * d * 0.5, 1e-12);
+  EXPECT_NEAR(inertia_box_drag(box, btVector3(0, 0.5, 0), zero, syrup).force.y(),
+              -3 * std::numbers::pi * 0.1 * d * 0.5, 1e-12);
+  EXPECT_NEAR(inertia_box_drag(box, zero, btVector3(0, 0, 2), syrup).torque.z(),
+              -std::numbers::pi * 0.1 * d * d * d * 2, 1e-12);
 }
 
 TEST(FluidDragTest, DragOpposesMotion) {
@@ -59,15 +62,18 @@ TEST(FluidDragTest, DragOpposesMotion) {
 constexpr double kMass = 10.0;
 const btVector3 kSides(1.0, 0.2, 0.2);
 
-std::unique_ptr<MultibodyWorld> floating_body(const FluidMedium& medium, std::unique_ptr<FluidDrag>& drag) {
+std::unique_ptr<MultibodyWorld> floating_body(const FluidMedium& medium,
+                                              std::unique_ptr<FluidDrag>& drag) {
   const btVector3 i = box_inertia(kMass, kSides);
-  const std::string inertia = std::to_string(i.x()) + " " + std::to_string(i.y()) + " " + std::to_string(i.z());
+  const std::string inertia =
+      std::to_string(i.x()) + " " + std::to_string(i.y()) + " " + std::to_string(i.z());
   auto model = std::make_shared<const mjcf::Model>(mjcf::parse(
       R"(<mujoco><compiler inertiafromgeom="false"/><worldbody><body name="b">
            <joint name="x" type="slide" axis="1 0 0"/><joint name="y" type="slide" axis="0 1 0"/>
            <joint name="yaw" axis="0 0 1"/>
            <geom type="capsule" fromto="-0.4 0 0 0.4 0 0" size="0.1" contype="0" conaffinity="0"/>
-           <inertial mass="10" diaginertia=")" + inertia + R"("/></body></worldbody></mujoco>)",
+           <inertial mass="10" diaginertia=")" +
+          inertia + R"("/></body></worldbody></mujoco>)",
       "floating.xml"));
   WorldSettings settings;
   settings.gravity = 0.0;
@@ -75,7 +81,8 @@ std::unique_ptr<MultibodyWorld> floating_body(const FluidMedium& medium, std::un
   settings.damping = 0.0;
   auto world = std::make_unique<MultibodyWorld>(model, settings);
   drag = std::make_unique<FluidDrag>(*world, medium);
-  world->set_substep_hook([d = drag.get()](btMultiBody& body, int substep) { d->apply(body, substep); });
+  world->set_substep_hook(
+      [d = drag.get()](btMultiBody& body, int substep) { d->apply(body, substep); });
   return world;
 }
 
@@ -105,7 +112,8 @@ TEST(FluidDragTest, ACoastingBodyOnlySlows) {
   world->set_joint_state(2, 0.0, 2.0);
   const btVector3 inertia = box_inertia(kMass, kSides);
   auto energy = [&] {
-    const double vx = world->joint_velocity(0), vy = world->joint_velocity(1), w = world->joint_velocity(2);
+    const double vx = world->joint_velocity(0), vy = world->joint_velocity(1),
+                 w = world->joint_velocity(2);
     return 0.5 * kMass * (vx * vx + vy * vy) + 0.5 * inertia.z() * w * w;
   };
   double last = energy();

@@ -77,8 +77,8 @@ TEST_P(LocomotionTaskTest, ResetPutsEachJointWithinATenthOfARadianAtRest) {
   bool moved = false;
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     env_->reset(seed, obs_);
-    EXPECT_EQ(obs_[0], 0.0f);                 // height relative to the height at reset
-    EXPECT_NEAR(obs_[1], 0.0f, 1e-3);         // the target lies straight ahead
+    EXPECT_EQ(obs_[0], 0.0f);          // height relative to the height at reset
+    EXPECT_NEAR(obs_[1], 0.0f, 1e-3);  // the target lies straight ahead
     EXPECT_NEAR(obs_[2], 1.0f, 1e-6);
     for (int i = 3; i < 6; ++i) EXPECT_EQ(obs_[i], 0.0f);
     for (std::size_t k = 0; k < action_.size(); ++k) {
@@ -89,7 +89,8 @@ TEST_P(LocomotionTaskTest, ResetPutsEachJointWithinATenthOfARadianAtRest) {
       EXPECT_EQ(obs_[8 + 2 * k + 1], 0.0f);
       moved = moved || std::abs(q) > 0.01;
     }
-    for (std::size_t f = 0; f < GetParam().feet; ++f) EXPECT_EQ(obs_[8 + 2 * action_.size() + f], 0.0f);
+    for (std::size_t f = 0; f < GetParam().feet; ++f)
+      EXPECT_EQ(obs_[8 + 2 * action_.size() + f], 0.0f);
   }
   EXPECT_TRUE(moved);
 }
@@ -172,7 +173,8 @@ TEST_P(LocomotionTaskTest, ActionsBeyondTheBoxDriveLikeTheBoundButCostMore) {
   EXPECT_EQ(task_->reward_terms()[1], other_task->reward_terms()[1]);
   // The stall cost -0.1·mean(a²) grows ninefold; the speed cost threefold.
   EXPECT_LT(s.reward, r.reward);
-  EXPECT_NEAR(other_task->reward_terms()[2], 3.0 * task_->reward_terms()[2] - 0.1 * (9.0 - 3.0), 1e-5);
+  EXPECT_NEAR(other_task->reward_terms()[2], 3.0 * task_->reward_terms()[2] - 0.1 * (9.0 - 3.0),
+              1e-5);
 }
 
 TEST_P(LocomotionTaskTest, ZeroActionNeverSinksThroughTheGround) {
@@ -182,7 +184,8 @@ TEST_P(LocomotionTaskTest, ZeroActionNeverSinksThroughTheGround) {
   for (int t = 0; t < 300; ++t) {
     const StepResult r = env_->step(action_, obs_);
     for (std::size_t b = 0; b < w.bodies().size(); ++b) {
-      ASSERT_GT(w.com_transform(static_cast<int>(b)).getOrigin().z(), 0.02) << w.bodies()[b].name << " step " << t;
+      ASSERT_GT(w.com_transform(static_cast<int>(b)).getOrigin().z(), 0.02)
+          << w.bodies()[b].name << " step " << t;
     }
     if (r.terminated) break;
   }
@@ -250,7 +253,8 @@ TEST(LocomotionTaskBadStateTest, MotorsMustMatchTheRobotsPowers) {
     Exploding env(path.string());
     FAIL() << "no exception";
   } catch (const mjcf::ModelError& e) {
-    EXPECT_NE(std::string(e.what()).find("expected 'spin' with gear"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected 'spin' with gear"), std::string::npos)
+        << e.what();
   }
   std::filesystem::remove(path);
 }

@@ -14,8 +14,11 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-Model load(const std::string& body, const std::string& extra = "", const std::string& compiler = "") {
-  return parse("<mujoco model=\"t\">" + compiler + extra + "<worldbody>" + body + "</worldbody></mujoco>", "inline.xml");
+Model load(const std::string& body, const std::string& extra = "",
+           const std::string& compiler = "") {
+  return parse(
+      "<mujoco model=\"t\">" + compiler + extra + "<worldbody>" + body + "</worldbody></mujoco>",
+      "inline.xml");
 }
 
 // The message of the ModelError that parsing `xml` throws.
@@ -52,7 +55,8 @@ TEST(MjcfLoaderTest, InertialMassOverridesGeometryAndGeomDensityIsIgnored) {
     <body name="a"><joint/><geom type="sphere" size="0.1" density="5"/><inertial mass="10"/></body>
     <!-- second body: density is ignored as in PyBullet -->)");
   EXPECT_DOUBLE_EQ(m.bodies[0].mass, 10.0);
-  const Model d = load(R"(<body name="a"><joint/><geom type="sphere" size="0.1" density="5"/></body>)");
+  const Model d =
+      load(R"(<body name="a"><joint/><geom type="sphere" size="0.1" density="5"/></body>)");
   EXPECT_NEAR(d.bodies[0].mass, 1000.0 * 4.0 / 3.0 * kPi * 0.001, 1e-9);
 }
 
@@ -62,9 +66,11 @@ TEST(MjcfLoaderTest, CentreOfMassFollowsPyBulletsLastGeomRule) {
     <body name="a"><joint/><geom type="sphere" pos="1 0 0" size="0.1"/><geom type="capsule" fromto="0 0 1 0 0 2" size="0.1"/></body>
     <!-- -->)");
   EXPECT_NEAR(m.bodies[0].com.z(), 1.5, 1e-12);
-  const Model n = load(R"(<body name="a"><joint/><geom type="capsule" fromto="0 0 1 0 0 2" size="0.1"/><geom type="sphere" pos="1 0 0" size="0.1"/></body>)");
+  const Model n = load(
+      R"(<body name="a"><joint/><geom type="capsule" fromto="0 0 1 0 0 2" size="0.1"/><geom type="sphere" pos="1 0 0" size="0.1"/></body>)");
   EXPECT_EQ(n.bodies[0].com, btVector3(0, 0, 0));
-  const Model p = load(R"(<body name="a"><joint/><geom type="sphere" size="0.1"/><inertial pos="0.1 0.2 0.3" mass="1"/></body>)");
+  const Model p = load(
+      R"(<body name="a"><joint/><geom type="sphere" size="0.1"/><inertial pos="0.1 0.2 0.3" mass="1"/></body>)");
   EXPECT_EQ(p.bodies[0].com, btVector3(0.1, 0.2, 0.3));
 }
 
@@ -73,8 +79,9 @@ TEST(MjcfLoaderTest, OrientationsAgreeWhateverTheirForm) {
     <body name="q" quat="0.7071067811865476 0 0 0.7071067811865476"><joint/><geom size="0.1"/></body>)");
   const Model e = load(R"(<body name="e" euler="0 0 90"><joint/><geom size="0.1"/></body>)");
   const Model a = load(R"(<body name="a" axisangle="0 0 2 90"><joint/><geom size="0.1"/></body>)");
-  const Model r = load(R"(<body name="r" euler="0 0 1.5707963267948966"><joint/><geom size="0.1"/></body>)", "",
-                       R"(<compiler angle="radian"/>)");
+  const Model r =
+      load(R"(<body name="r" euler="0 0 1.5707963267948966"><joint/><geom size="0.1"/></body>)", "",
+           R"(<compiler angle="radian"/>)");
   const btVector3 x = quatRotate(m.bodies[0].frame.getRotation(), btVector3(1, 0, 0));
   EXPECT_NEAR(x.y(), 1.0, 1e-12);
   for (const Model* other : {&e, &a, &r}) {
@@ -137,8 +144,8 @@ TEST(MjcfLoaderTest, DefaultClassesApplyAndInherit) {
     </default>)");
   const Body& a = m.bodies[0];
   EXPECT_DOUBLE_EQ(a.geoms[0].friction, 0.4);
-  EXPECT_EQ(a.geoms[0].contype, 2);     // from the main default
-  EXPECT_EQ(a.geoms[0].conaffinity, 0);  // from "soft"
+  EXPECT_EQ(a.geoms[0].contype, 2);            // from the main default
+  EXPECT_EQ(a.geoms[0].conaffinity, 0);        // from "soft"
   EXPECT_DOUBLE_EQ(a.geoms[1].friction, 1.5);  // "hard" inherits from "soft"
   EXPECT_EQ(a.geoms[1].conaffinity, 0);
   EXPECT_DOUBLE_EQ(m.bodies[1].geoms[0].friction, 0.3);  // the element's own value wins
@@ -159,9 +166,10 @@ TEST(MjcfLoaderTest, DefaultsWithoutClassesArePyBullets) {
 }
 
 TEST(MjcfLoaderTest, MotorsNameTheirJoints) {
-  const Model m = load(R"(<body name="a"><joint name="j" range="-1 1"/><geom size="0.1"/>
+  const Model m = load(
+      R"(<body name="a"><joint name="j" range="-1 1"/><geom size="0.1"/>
       <body name="b"><joint name="k" range="-1 1"/><geom size="0.1"/></body></body>)",
-                       R"(<actuator><motor joint="k" gear="30" ctrlrange="-2 2"/><motor joint="j"/></actuator>)");
+      R"(<actuator><motor joint="k" gear="30" ctrlrange="-2 2"/><motor joint="j"/></actuator>)");
   ASSERT_EQ(m.motors.size(), 2u);
   EXPECT_EQ(m.motors[0].joint, "k");
   EXPECT_EQ(m.motors[0].body, 1);
@@ -181,42 +189,66 @@ TEST(MjcfLoaderTest, KnowinglyIgnoredAttributesAndElementsAreAccepted) {
       <geom margin="0.001" rgba="1 0 0 1" solimp=".8 .8 .01" solref=".02 1" material="m"/></default>
     <worldbody><light pos="0 0 3"/>
       <body name="a"><joint ref="1.25" frictionloss="0.1"/><geom size="0.1" density="3"/><site name="tip"/><camera name="c"/></body>
-    </worldbody></mujoco>)", "ok.xml"));
+    </worldbody></mujoco>)",
+                        "ok.xml"));
 }
 
 TEST(MjcfLoaderTest, ErrorsNameTheFileTheLineAndTheProblem) {
   const std::string head = "<mujoco>\n<worldbody>\n";
-  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint/>\n<geom size=\"0.1\"/>\n<tendon/>\n</body>\n</worldbody>\n</mujoco>"),
+  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint/>\n<geom "
+                            "size=\"0.1\"/>\n<tendon/>\n</body>\n</worldbody>\n</mujoco>"),
             "bad.xml:6: unsupported element <tendon> in <body>");
-  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint/>\n<geom size=\"0.1\" mesh=\"m\"/>\n</body>\n</worldbody>\n</mujoco>"),
+  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint/>\n<geom size=\"0.1\" "
+                            "mesh=\"m\"/>\n</body>\n</worldbody>\n</mujoco>"),
             "bad.xml:5: unsupported attribute 'mesh' of <geom>");
-  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint/>\n<geom size=\"0.1\">\n</body>\n</worldbody>\n</mujoco>"),
-            "bad.xml:5: malformed XML (XML_ERROR_MISMATCHED_ELEMENT)");  // <geom> is never closed
-  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint pos=\"0 0 0/>\n</body>\n</worldbody>\n</mujoco>"),
-            "bad.xml:4: malformed XML (XML_ERROR_PARSING_ATTRIBUTE)");
-  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint type=\"ball\"/>\n<geom size=\"0.1\"/>\n</body>\n</worldbody>\n</mujoco>"),
+  EXPECT_EQ(
+      error_of(
+          head +
+          "<body name=\"a\">\n<joint/>\n<geom size=\"0.1\">\n</body>\n</worldbody>\n</mujoco>"),
+      "bad.xml:5: malformed XML (XML_ERROR_MISMATCHED_ELEMENT)");  // <geom> is never closed
+  EXPECT_EQ(
+      error_of(head + "<body name=\"a\">\n<joint pos=\"0 0 0/>\n</body>\n</worldbody>\n</mujoco>"),
+      "bad.xml:4: malformed XML (XML_ERROR_PARSING_ATTRIBUTE)");
+  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint type=\"ball\"/>\n<geom "
+                            "size=\"0.1\"/>\n</body>\n</worldbody>\n</mujoco>"),
             "bad.xml:4: unsupported joint type 'ball'");
-  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint/>\n<geom type=\"mesh\" size=\"0.1\"/>\n</body>\n</worldbody>\n</mujoco>"),
+  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint/>\n<geom type=\"mesh\" "
+                            "size=\"0.1\"/>\n</body>\n</worldbody>\n</mujoco>"),
             "bad.xml:5: unsupported geom type 'mesh'");
-  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint/>\n<geom size=\"0.1 x\"/>\n</body>\n</worldbody>\n</mujoco>"),
-            "bad.xml:5: attribute 'size' = '0.1 x' is not a list of numbers");
-  EXPECT_EQ(error_of(head + "<body name=\"a\" pos=\"1 2\">\n<joint/>\n<geom size=\"0.1\"/>\n</body>\n</worldbody>\n</mujoco>"),
+  EXPECT_EQ(
+      error_of(
+          head +
+          "<body name=\"a\">\n<joint/>\n<geom size=\"0.1 x\"/>\n</body>\n</worldbody>\n</mujoco>"),
+      "bad.xml:5: attribute 'size' = '0.1 x' is not a list of numbers");
+  EXPECT_EQ(error_of(head + "<body name=\"a\" pos=\"1 2\">\n<joint/>\n<geom "
+                            "size=\"0.1\"/>\n</body>\n</worldbody>\n</mujoco>"),
             "bad.xml:3: attribute 'pos' = '1 2' needs 3 number(s), got 2");
   EXPECT_EQ(error_of("<mujoco>\n<compiler coordinate=\"global\"/>\n<worldbody/>\n</mujoco>"),
             "bad.xml:2: unsupported coordinate='global' (only 'local')");
-  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint/>\n<geom class=\"nope\" size=\"0.1\"/>\n</body>\n</worldbody>\n</mujoco>"),
+  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint/>\n<geom class=\"nope\" "
+                            "size=\"0.1\"/>\n</body>\n</worldbody>\n</mujoco>"),
             "bad.xml:5: unknown default class 'nope'");
-  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<geom size=\"0.1\"/>\n<body name=\"b\">\n<joint type=\"free\"/>\n<geom size=\"0.1\"/>\n</body>\n</body>\n</worldbody>\n</mujoco>"),
-            "bad.xml:6: a free joint is only allowed on a child of the world");
-  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint/>\n<geom size=\"0.1\" condim=\"6\"/>\n</body>\n</worldbody>\n</mujoco>"),
+  EXPECT_EQ(
+      error_of(head +
+               "<body name=\"a\">\n<geom size=\"0.1\"/>\n<body name=\"b\">\n<joint "
+               "type=\"free\"/>\n<geom size=\"0.1\"/>\n</body>\n</body>\n</worldbody>\n</mujoco>"),
+      "bad.xml:6: a free joint is only allowed on a child of the world");
+  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint/>\n<geom size=\"0.1\" "
+                            "condim=\"6\"/>\n</body>\n</worldbody>\n</mujoco>"),
             "bad.xml:5: unsupported condim 6 (1 or 3: no torsional or rolling friction)");
-  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint/>\n<geom type=\"box\"/>\n</body>\n</worldbody>\n</mujoco>"),
-            "bad.xml:5: geom needs a 'size'");
+  EXPECT_EQ(
+      error_of(
+          head +
+          "<body name=\"a\">\n<joint/>\n<geom type=\"box\"/>\n</body>\n</worldbody>\n</mujoco>"),
+      "bad.xml:5: geom needs a 'size'");
   EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint/>\n</body>\n</worldbody>\n</mujoco>"),
             "bad.xml:3: body 'a' moves but neither it nor its children have mass");
-  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint name=\"j\"/>\n<geom size=\"0.1\"/>\n</body>\n</worldbody>\n<actuator>\n<motor joint=\"k\"/>\n</actuator>\n</mujoco>"),
+  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint name=\"j\"/>\n<geom "
+                            "size=\"0.1\"/>\n</body>\n</worldbody>\n<actuator>\n<motor "
+                            "joint=\"k\"/>\n</actuator>\n</mujoco>"),
             "bad.xml:9: motor drives unknown joint 'k'");
-  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint range=\"1 0\"/>\n<geom size=\"0.1\"/>\n</body>\n</worldbody>\n</mujoco>"),
+  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint range=\"1 0\"/>\n<geom "
+                            "size=\"0.1\"/>\n</body>\n</worldbody>\n</mujoco>"),
             "bad.xml:4: joint range needs lower < upper");
   EXPECT_EQ(error_of("<robot/>"), "bad.xml:1: root element is <robot>, expected <mujoco>");
   EXPECT_EQ(error_of("<mujoco>\n</mujoco>"), "bad.xml:1: no <worldbody>");

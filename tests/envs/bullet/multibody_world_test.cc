@@ -3,9 +3,8 @@
 
 #include "envs/bullet/multibody_world.h"
 
-#include <gtest/gtest.h>
-
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
@@ -16,11 +15,12 @@ namespace aerl {
 namespace {
 
 std::shared_ptr<const mjcf::Model> model(const std::string& body) {
-  return std::make_shared<const mjcf::Model>(
-      mjcf::parse("<mujoco model=\"t\"><worldbody>" + body + "</worldbody></mujoco>", "inline.xml"));
+  return std::make_shared<const mjcf::Model>(mjcf::parse(
+      "<mujoco model=\"t\"><worldbody>" + body + "</worldbody></mujoco>", "inline.xml"));
 }
 
-const std::string kBall = R"(<body name="ball" pos="0 0 %Z%"><joint type="free"/><geom size="0.1" %G%/></body>)";
+const std::string kBall =
+    R"(<body name="ball" pos="0 0 %Z%"><joint type="free"/><geom size="0.1" %G%/></body>)";
 
 std::string ball(double z, const std::string& geom_attributes = "") {
   std::string s = kBall;
@@ -106,7 +106,8 @@ TEST(MultibodyWorldTest, ConstantTorqueDrivesAJointToItsLimitAndHoldsIt) {
 }
 
 TEST(MultibodyWorldTest, HopperLinksMassesAndInertiasArePyBullets) {
-  const auto m = std::make_shared<const mjcf::Model>(mjcf::load_file(mjcf::models_dir() + "/hopper.xml"));
+  const auto m =
+      std::make_shared<const mjcf::Model>(mjcf::load_file(mjcf::models_dir() + "/hopper.xml"));
   MultibodyWorld world(m);
   btMultiBody* mb = world.multibody();
   // Fixed massless base at the origin, two massless slide links, then torso, thigh, leg, foot.
@@ -129,7 +130,9 @@ TEST(MultibodyWorldTest, HopperLinksMassesAndInertiasArePyBullets) {
   // The torso's COM is its capsule's middle, the root joints pivot at the world origin.
   EXPECT_NEAR((world.com_transform(0).getOrigin() - btVector3(0, 0, 1.25)).length(), 0.0, 1e-12);
   EXPECT_NEAR(world.joint_pivot(world.joint_index("rooty")).length(), 0.0, 1e-12);
-  EXPECT_NEAR((world.joint_pivot(world.joint_index("thigh_joint")) - btVector3(0, 0, 1.05)).length(), 0.0, 1e-12);
+  EXPECT_NEAR(
+      (world.joint_pivot(world.joint_index("thigh_joint")) - btVector3(0, 0, 1.05)).length(), 0.0,
+      1e-12);
   world.set_joint_state(world.joint_index("rootx"), 0.3, 0.0);
   EXPECT_NEAR(world.joint_pivot(world.joint_index("thigh_joint")).x(), 0.3, 1e-12);
   EXPECT_NEAR(world.com_transform(3).getOrigin().x(), 0.3 + 0.065, 1e-12);  // foot capsule middle
@@ -139,7 +142,8 @@ TEST(MultibodyWorldTest, OneGeomAtTheComKeepsItsExactInertia) {
   MultibodyWorld sphere(model(ball(1.0)));
   const BodyInfo& b = sphere.bodies()[0];
   EXPECT_NEAR(b.inertia.x(), 0.4 * b.mass * 0.01, 1e-12);
-  MultibodyWorld box(model(R"(<body name="b"><joint type="free"/><geom type="box" size="0.1 0.2 0.3"/></body>)"));
+  MultibodyWorld box(
+      model(R"(<body name="b"><joint type="free"/><geom type="box" size="0.1 0.2 0.3"/></body>)"));
   const BodyInfo& c = box.bodies()[0];
   EXPECT_NEAR(c.mass, 1000 * 0.2 * 0.4 * 0.6, 1e-9);
   EXPECT_NEAR(c.inertia.x(), c.mass / 12 * (0.4 * 0.4 + 0.6 * 0.6), 1e-12);
@@ -147,15 +151,18 @@ TEST(MultibodyWorldTest, OneGeomAtTheComKeepsItsExactInertia) {
 }
 
 TEST(MultibodyWorldTest, ResetReplaysTheSameTrajectoryBitForBit) {
-  const auto m = std::make_shared<const mjcf::Model>(mjcf::load_file(mjcf::models_dir() + "/walker2d.xml"));
+  const auto m =
+      std::make_shared<const mjcf::Model>(mjcf::load_file(mjcf::models_dir() + "/walker2d.xml"));
   MultibodyWorld world(m);
   auto run = [&world](double phase) {
     world.reset();
     std::vector<double> torques(world.joints().size(), 0.0), trace;
     for (int t = 0; t < 150; ++t) {
-      for (std::size_t j = 3; j < torques.size(); ++j) torques[j] = 30.0 * std::sin(0.1 * t + phase + j);
+      for (std::size_t j = 3; j < torques.size(); ++j)
+        torques[j] = 30.0 * std::sin(0.1 * t + phase + j);
       world.step(torques);
-      for (std::size_t j = 0; j < torques.size(); ++j) trace.push_back(world.joint_position(static_cast<int>(j)));
+      for (std::size_t j = 0; j < torques.size(); ++j)
+        trace.push_back(world.joint_position(static_cast<int>(j)));
     }
     return trace;
   };
@@ -171,7 +178,8 @@ TEST(MultibodyWorldTest, ComVelocitiesAreTheRatesOfTheComPositions) {
   settings.control_dt = 0.0005;
   settings.substeps = 1;
   settings.ground = false;  // no contact or limit impulses: positions integrate the velocities
-  const auto m = std::make_shared<const mjcf::Model>(mjcf::load_file(mjcf::models_dir() + "/walker2d.xml"));
+  const auto m =
+      std::make_shared<const mjcf::Model>(mjcf::load_file(mjcf::models_dir() + "/walker2d.xml"));
   MultibodyWorld world(m, settings);
   std::vector<double> torques(world.joints().size(), 0.0);
   for (std::size_t j = 3; j < torques.size(); ++j) torques[j] = j % 2 ? 2.0 : -1.5;
@@ -182,19 +190,28 @@ TEST(MultibodyWorldTest, ComVelocitiesAreTheRatesOfTheComPositions) {
   }
   for (int t = 0; t < 200; ++t) {
     std::vector<btVector3> before;
-    for (std::size_t b = 0; b < world.bodies().size(); ++b) before.push_back(world.com_transform(static_cast<int>(b)).getOrigin());
+    for (std::size_t b = 0; b < world.bodies().size(); ++b)
+      before.push_back(world.com_transform(static_cast<int>(b)).getOrigin());
     world.step(torques);
     for (std::size_t b = 0; b < world.bodies().size(); ++b) {
-      const btVector3 rate = (world.com_transform(static_cast<int>(b)).getOrigin() - before[b]) / settings.control_dt;
-      ASSERT_LT((rate - world.com_velocity(static_cast<int>(b))).length(), 2e-3 * (1.0 + rate.length()))
+      const btVector3 rate =
+          (world.com_transform(static_cast<int>(b)).getOrigin() - before[b]) / settings.control_dt;
+      ASSERT_LT((rate - world.com_velocity(static_cast<int>(b))).length(),
+                2e-3 * (1.0 + rate.length()))
           << world.bodies()[b].name << " step " << t;
     }
   }
 }
 
 TEST(MultibodyWorldTest, OneRobotPerModel) {
-  EXPECT_THROW(MultibodyWorld(model(ball(1.0) + R"(<body name="other"><joint type="free"/><geom size="0.1"/></body>)")),
-               mjcf::ModelError);
+  try {
+    MultibodyWorld world(model(
+        ball(1.0) + "\n<body name=\"other\"><joint type=\"free\"/><geom size=\"0.1\"/></body>"));
+    FAIL() << "no exception";
+  } catch (const mjcf::ModelError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "inline.xml:2: the world holds one robot: a second body in <worldbody>");
+  }
 }
 
 TEST(MultibodyWorldTest, StepChecksTheTorqueCount) {

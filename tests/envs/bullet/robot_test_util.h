@@ -17,7 +17,8 @@ inline double capsule_mass(double r, double length) {
 /// Steps `env` from `seed` with the zero action until the episode ends; returns its length and
 /// whether it terminated.
 inline std::pair<int, StepResult> zero_action_episode(Env& env, std::uint64_t seed) {
-  std::vector<float> obs(env.spec().observation_space.size()), action(env.spec().action_space.size(), 0.0f);
+  std::vector<float> obs(env.spec().observation_space.size()),
+      action(env.spec().action_space.size(), 0.0f);
   env.reset(seed, obs);
   StepResult r;
   int t = 0;

@@ -17,7 +17,8 @@ double stroke_distance(Swimmer& env, std::uint64_t seed, double lag, int steps) 
   env.reset(seed, obs);
   const double start = env.x();
   for (int t = 0; t < steps; ++t) {
-    for (int k = 0; k < 2; ++k) action[k] = static_cast<float>(std::sin(2 * std::numbers::pi * t / 40.0 - k * lag));
+    for (int k = 0; k < 2; ++k)
+      action[k] = static_cast<float>(std::sin(2 * std::numbers::pi * t / 40.0 - k * lag));
     env.step(action, obs);
   }
   return env.x() - start;
