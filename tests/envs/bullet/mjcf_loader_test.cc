@@ -254,6 +254,45 @@ TEST(MjcfLoaderTest, ErrorsNameTheFileTheLineAndTheProblem) {
   EXPECT_EQ(error_of("<mujoco>\n</mujoco>"), "bad.xml:1: no <worldbody>");
 }
 
+TEST(MjcfLoaderTest, EveryOtherRefusalNamesItsLine) {
+  // Each model is "<mujoco>" on line 1, its worldbody content from line 2 and `extra` after it.
+  const auto bad = [](const std::string& body, const std::string& extra = "") {
+    return error_of("<mujoco>\n<worldbody>" + body + "</worldbody>" + extra + "</mujoco>");
+  };
+  const std::string ok = "<body name=\"a\"><joint name=\"j\"/><geom size=\"0.1\"/></body>\n";
+  EXPECT_EQ(bad(ok + "<body name=\"a\"><geom size=\"0.1\"/></body>"),
+            "bad.xml:3: second body named 'a'");
+  EXPECT_EQ(
+      bad("<body name=\"a\" quat=\"1 0 0 0\" euler=\"0 0 0\"><joint/><geom size=\"0.1\"/></body>"),
+      "bad.xml:2: more than one of quat, euler and axisangle");
+  EXPECT_EQ(bad("<body name=\"a\"><joint/><geom type=\"capsule\" fromto=\"0 0 0 1 0 0\" pos=\"1 0 "
+                "0\" size=\"0.1\"/></body>"),
+            "bad.xml:2: 'fromto' replaces pos and orientation; give one or the other");
+  EXPECT_EQ(bad("<body name=\"a\"><joint/><geom type=\"plane\"/></body>"),
+            "bad.xml:2: a plane geom must belong to the world body");
+  EXPECT_EQ(bad("<body name=\"a\"><joint/><geom size=\"0.1\"/><inertial mass=\"1\" diaginertia=\"1 "
+                "1 1\"/></body>"),
+            "bad.xml:2: 'diaginertia' needs <compiler inertiafromgeom=\"false\">");
+  EXPECT_EQ(bad("<body name=\"a\"><joint limited=\"true\"/><geom size=\"0.1\"/></body>"),
+            "bad.xml:2: limited joint without 'range'");
+  EXPECT_EQ(bad("<body name=\"a\"><joint type=\"free\"/><joint/><geom size=\"0.1\"/></body>"),
+            "bad.xml:2: a free joint must be the body's only joint");
+  EXPECT_EQ(bad(ok, "\n<actuator><motor joint=\"j\"/>\n<motor joint=\"j\"/></actuator>"),
+            "bad.xml:5: second motor on joint 'j'");
+  EXPECT_EQ(
+      bad(ok, "\n<actuator><motor joint=\"j\" ctrllimited=\"false\"/></actuator>"),
+      "bad.xml:4: unsupported ctrllimited='false' (controls are always clipped to ctrlrange)");
+  EXPECT_EQ(bad(ok, "\n<worldbody/>"), "bad.xml:4: second <worldbody>");
+  EXPECT_EQ(error_of("<mujoco>\n<default>\n<default><geom "
+                     "size=\"1\"/></default>\n</default>\n<worldbody/></mujoco>"),
+            "bad.xml:3: nested <default> without 'class'");
+  EXPECT_EQ(error_of("<mujoco>\n<default>\n<light/>\n</default>\n<worldbody/></mujoco>"),
+            "bad.xml:3: unsupported element <light> in <default>");
+  EXPECT_EQ(error_of("<mujoco>\n<compiler inertiafromgeom=\"false\"/>\n<worldbody><body "
+                     "name=\"a\"><joint/><geom size=\"0.1\"/></body></worldbody></mujoco>"),
+            "bad.xml:3: with inertiafromgeom=\"false\" every body needs <inertial>");
+}
+
 TEST(MjcfLoaderTest, MissingFileIsAModelError) {
   try {
     load_file("/nonexistent/robot.xml");
