@@ -65,6 +65,30 @@ TEST(MultibodyWorldTest, DroppedBallComesToRestOnTheGroundWithoutSinking) {
   EXPECT_TRUE(world.touches_ground(0));
 }
 
+TEST(MultibodyWorldTest, WorldGeomsAreStaticObstacles) {
+  // No built-in ground: a plane half a metre down and a box (a table) from the model instead.
+  WorldSettings settings;
+  settings.ground = false;
+  MultibodyWorld on_plane(
+      model(R"(<geom type="plane" pos="0 0 -0.5" friction="0.8"/>)" + ball(0.5)), settings);
+  MultibodyWorld on_table(model(R"(<geom type="box" pos="0 0 0.2" size="1 1 0.2"/>)" + ball(0.8)),
+                          settings);
+  // A block on a lying cylinder (Bullet lets a sphere dropped exactly onto a cylinder's side
+  // through; a box lands).
+  MultibodyWorld on_cylinder(model(R"(<geom type="cylinder" fromto="-1 0 0 1 0 0" size="0.3"/>
+      <body name="block" pos="0 0 1"><joint type="free"/><geom type="box" size="0.1 0.1 0.1"/></body>)"),
+                             settings);
+  for (int i = 0; i < 200; ++i) {
+    on_plane.step({});
+    on_table.step({});
+    on_cylinder.step({});
+  }
+  EXPECT_NEAR(on_cylinder.com_transform(0).getOrigin().z(), 0.4, 0.005);
+  EXPECT_NEAR(on_plane.com_transform(0).getOrigin().z(), -0.4, 0.005);
+  EXPECT_NEAR(on_table.com_transform(0).getOrigin().z(), 0.5, 0.005);
+  EXPECT_TRUE(on_table.touches_ground(0));
+}
+
 TEST(MultibodyWorldTest, ContypeAndConaffinityPassWhenEitherWayMatches) {
   // contype 1, conaffinity 0: the ground's mask accepts group 1, so the ball still lands.
   MultibodyWorld lands(model(ball(0.5, "contype=\"1\" conaffinity=\"0\"")));
