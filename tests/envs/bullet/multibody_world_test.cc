@@ -227,6 +227,37 @@ TEST(MultibodyWorldTest, ComVelocitiesAreTheRatesOfTheComPositions) {
   }
 }
 
+// PyBullet's importer layout: each joint drives a massless link that carries the body on a fixed
+// joint. The same arm written that way must move as the compact layout does.
+TEST(MultibodyWorldTest, PyBulletsMasslessJointLinksMoveTheSameAsTheCompactLayout) {
+  const std::string compact = R"(
+    <body name="upper" pos="0 0 2"><joint name="shoulder" axis="0 1 0"/>
+      <geom type="capsule" fromto="0 0 0 0.5 0 0" size="0.05"/>
+      <body name="lower" pos="0.5 0 0"><joint name="elbow" axis="0 1 0"/>
+        <geom type="capsule" fromto="0 0 0 0.4 0 0.1" size="0.04"/></body></body>)";
+  const std::string split = R"(
+    <body name="upper_joint" pos="0 0 2"><joint name="shoulder" axis="0 1 0"/><inertial mass="0"/>
+      <body name="upper"><geom type="capsule" fromto="0 0 0 0.5 0 0" size="0.05"/>
+        <body name="lower_joint" pos="0.5 0 0"><joint name="elbow" axis="0 1 0"/><inertial mass="0"/>
+          <body name="lower"><geom type="capsule" fromto="0 0 0 0.4 0 0.1" size="0.04"/></body>
+        </body></body></body>)";
+  WorldSettings settings;
+  settings.ground = false;
+  MultibodyWorld a(model(compact), settings), b(model(split), settings);
+  EXPECT_EQ(a.multibody()->getNumLinks(), 2);
+  EXPECT_EQ(b.multibody()->getNumLinks(), 4);
+  for (int t = 0; t < 100; ++t) {
+    const std::vector<double> torques{5.0 * std::sin(0.2 * t), -3.0};
+    a.step(torques);
+    b.step(torques);
+    for (const char* joint : {"shoulder", "elbow"}) {
+      ASSERT_NEAR(a.joint_position(a.joint_index(joint)), b.joint_position(b.joint_index(joint)),
+                  1e-9)
+          << joint << " step " << t;
+    }
+  }
+}
+
 TEST(MultibodyWorldTest, OneRobotPerModel) {
   try {
     MultibodyWorld world(model(
