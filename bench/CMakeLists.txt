@@ -17,6 +17,7 @@ configure_file(build_info.h.in "${PROJECT_BINARY_DIR}/generated/bench/build_info
 add_executable(aerl
   aerl_main.cc
   compare_command.cc
+  describe_command.cc
   envs_command.cc
   policy_factory.cc
   rollout_command.cc
@@ -37,6 +38,7 @@ target_link_libraries(aerl_bench_report PUBLIC benchmark::benchmark)
 add_executable(bench_envs
   bench_envs.cc
   box2d_benchmarks.cc
+  bullet_benchmarks.cc
   classic_benchmarks.cc
   env_benchmarks.cc
 )

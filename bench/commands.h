@@ -17,4 +17,7 @@ void add_train_command(CLI::App& app);
 /// `aerl compare`: trains several algorithms with one budget and seed and tabulates them.
 void add_compare_command(CLI::App& app);
 
+/// `aerl describe`: one environment's spaces and limits; a robot's links, joints and masses.
+void add_describe_command(CLI::App& app);
+
 }  // namespace aerl::cli

@@ -10,3 +10,4 @@ add_library(aerl_envs
   registry.cc
 )
 target_link_libraries(aerl_envs PUBLIC aerl_core box2d::box2d)
+add_subdirectory(bullet)

@@ -6,6 +6,11 @@
 #include "envs/box2d/bipedal_walker.h"
 #include "envs/box2d/heuristics.h"
 #include "envs/box2d/lunar_lander.h"
+#include "envs/bullet/ant.h"
+#include "envs/bullet/half_cheetah.h"
+#include "envs/bullet/hopper.h"
+#include "envs/bullet/swimmer.h"
+#include "envs/bullet/walker2d.h"
 #include "envs/classic/mountain_car_continuous.h"
 #include "envs/classic/pendulum.h"
 
@@ -36,6 +41,11 @@ const std::array kEntries = {
              &make_policy<BipedalWalkerHeuristic>},
     EnvEntry{"BipedalWalkerHardcore-v3", &BipedalWalker::make_hardcore_spec,
              &make_bipedal_walker_hardcore, &make_policy<BipedalWalkerHeuristic>},
+    EnvEntry{"HalfCheetahBulletEnv-v0", &HalfCheetah::make_spec, &make<HalfCheetah>},
+    EnvEntry{"HopperBulletEnv-v0", &Hopper::make_spec, &make<Hopper>},
+    EnvEntry{"Walker2DBulletEnv-v0", &Walker2D::make_spec, &make<Walker2D>},
+    EnvEntry{"AntBulletEnv-v0", &Ant::make_spec, &make<Ant>},
+    EnvEntry{"SwimmerBulletEnv-v0", &Swimmer::make_spec, &make<Swimmer>},
 };
 
 std::string known_ids() {
