@@ -7,10 +7,14 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <type_traits>
 
+#include "algos/aerl.h"
 #include "algos/ddpg.h"
+#include "algos/erl.h"
 #include "algos/td3.h"
 #include "algos/trainer.h"
+#include "envs/registry.h"
 
 namespace aerl {
 namespace {
@@ -98,22 +102,37 @@ TEST_F(PresetsTest, SetOverridesAnyFieldAndRefusesBadOnes) {
 }
 
 // Every shipped preset loads and validates for every env, with the trainer's fields too.
-template <class Config>
+template <class Config, class AlgorithmConfig = TrainerConfig>
 void load_shipped(const std::string& algo, const std::string& env) {
   Config config;
+  AlgorithmConfig algorithm;
   TrainerConfig trainer;
   ConfigFields fields = config.fields();
+  if constexpr (!std::is_same_v<AlgorithmConfig, TrainerConfig>) {
+    for (ConfigField& f : algorithm.fields()) fields.push_back(std::move(f));
+  }
   for (ConfigField& f : trainer.fields()) fields.push_back(std::move(f));
   SCOPED_TRACE(algo + " " + env);
   EXPECT_NO_THROW(apply_preset(fs::path(AERL_DATA_DIR) / "presets" / (algo + ".yml"), env, fields));
   EXPECT_NO_THROW(config.validate());
+  EXPECT_NO_THROW(algorithm.validate());
   EXPECT_NO_THROW(trainer.validate());
 }
 
-TEST(ShippedPresetsTest, LoadForEveryEnv) {
-  for (const std::string env : {"Pendulum-v1", "MountainCarContinuous-v0"}) {
-    load_shipped<Td3Config>("td3", env);
-    load_shipped<DdpgConfig>("ddpg", env);
+TEST(ShippedPresetsTest, LoadForEveryRegisteredEnv) {
+  for (const EnvEntry& entry : env_entries()) {
+    load_shipped<Td3Config>("td3", entry.id);
+    load_shipped<DdpgConfig>("ddpg", entry.id);
+    load_shipped<Td3Config, AerlConfig>("aerl-td3", entry.id);
+    load_shipped<DdpgConfig, AerlConfig>("aerl-ddpg", entry.id);
+    load_shipped<DdpgConfig, ErlConfig>("erl", entry.id);
+  }
+}
+
+TEST(ShippedPresetsTest, EveryEnvTheyNameIsRegistered) {
+  for (const std::string algo : {"td3", "ddpg", "aerl-td3", "aerl-ddpg", "erl"}) {
+    const YAML::Node root = YAML::LoadFile((fs::path(AERL_DATA_DIR) / "presets" / (algo + ".yml")).string());
+    for (const auto& env : root["envs"]) EXPECT_NO_THROW(find_env(env.first.as<std::string>())) << algo;
   }
 }
 
