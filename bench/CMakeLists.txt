@@ -21,6 +21,7 @@ add_executable(aerl
   envs_command.cc
   policy_factory.cc
   rollout_command.cc
+  spec_json.cc
   stop_signal.cc
   trace_csv.cc
   train_command.cc

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "bench/commands.h"
+#include "bench/spec_json.h"
 #include "envs/bullet/locomotion_task.h"
 #include "envs/bullet/swimmer.h"
 #include "envs/registry.h"
@@ -57,18 +58,7 @@ void add_robot(nlohmann::ordered_json& j, const Robot& env) {
 }
 
 nlohmann::ordered_json describe_json(const Env& env) {
-  const EnvSpec& spec = env.spec();
-  nlohmann::ordered_json j;
-  j["id"] = spec.id;
-  j["engine"] = spec.engine;
-  j["observation_size"] = spec.observation_space.size();
-  j["action_size"] = spec.action_space.size();
-  j["action_low"] = spec.action_space.low;
-  j["action_high"] = spec.action_space.high;
-  j["max_episode_steps"] = spec.max_episode_steps;
-  j["reward_threshold"] = spec.reward_threshold ? nlohmann::ordered_json(*spec.reward_threshold)
-                                                : nlohmann::ordered_json(nullptr);
-  j["out_of_box_actions"] = spec.out_of_box_actions;
+  nlohmann::ordered_json j = spec_json(env.spec());
   if (const auto* robot = dynamic_cast<const LocomotionEnv*>(&env)) add_robot(j, *robot);
   if (const auto* swimmer = dynamic_cast<const Swimmer*>(&env)) {
     add_robot(j, *swimmer);

@@ -6,25 +6,11 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/commands.h"
+#include "bench/spec_json.h"
 #include "envs/registry.h"
 
 namespace aerl::cli {
 namespace {
-
-nlohmann::ordered_json env_json(const EnvSpec& spec) {
-  nlohmann::ordered_json j;
-  j["id"] = spec.id;
-  j["engine"] = spec.engine;
-  j["observation_size"] = spec.observation_space.size();
-  j["action_size"] = spec.action_space.size();
-  j["action_low"] = spec.action_space.low;
-  j["action_high"] = spec.action_space.high;
-  j["max_episode_steps"] = spec.max_episode_steps;
-  j["reward_threshold"] = spec.reward_threshold ? nlohmann::ordered_json(*spec.reward_threshold)
-                                                : nlohmann::ordered_json(nullptr);
-  j["out_of_box_actions"] = spec.out_of_box_actions;
-  return j;
-}
 
 std::string threshold_text(const EnvSpec& spec) {
   if (!spec.reward_threshold) return "-";
@@ -60,7 +46,7 @@ void add_envs_command(CLI::App& app) {
       for (const EnvEntry& entry : env_entries()) std::cout << entry.id << '\n';
     } else if (*json) {
       auto all = nlohmann::ordered_json::array();
-      for (const EnvEntry& entry : env_entries()) all.push_back(env_json(*entry.spec()));
+      for (const EnvEntry& entry : env_entries()) all.push_back(spec_json(*entry.spec()));
       std::cout << all.dump(2) << '\n';
     } else {
       print_table();
