@@ -14,6 +14,8 @@
 namespace {
 std::atomic<long> g_allocations{0};
 }
+// GCC cannot see that both replacements pair malloc with free.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t n) {
   ++g_allocations;
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
