@@ -10,39 +10,27 @@ namespace {
 constexpr float kLayerNormEps = 1e-5f;  // PyTorch's LayerNorm default.
 constexpr float kLeakySlope = 0.01f;    // PyTorch's LeakyReLU default.
 
-// a = f(y) in place over n values.
+// a = f(y) in place over n values, with Eigen's vectorised tanh and exp (ELU's exp(y) − 1 is
+// within 1e-7 of expm1 in float32).
 void activate(Activation a, float* y, std::size_t n) {
+  Eigen::Map<Eigen::ArrayXf> v(y, static_cast<Eigen::Index>(n));
   switch (a) {
-    case Activation::relu:
-      for (std::size_t i = 0; i < n; ++i) y[i] = y[i] > 0.0f ? y[i] : 0.0f;
-      break;
-    case Activation::tanh:
-      for (std::size_t i = 0; i < n; ++i) y[i] = std::tanh(y[i]);
-      break;
-    case Activation::elu:
-      for (std::size_t i = 0; i < n; ++i) y[i] = y[i] > 0.0f ? y[i] : std::expm1(y[i]);
-      break;
-    case Activation::leaky_relu:
-      for (std::size_t i = 0; i < n; ++i) y[i] = y[i] > 0.0f ? y[i] : kLeakySlope * y[i];
-      break;
+    case Activation::relu: v = v.max(0.0f); break;
+    case Activation::tanh: v = v.tanh(); break;
+    case Activation::elu: v = (v > 0.0f).select(v, v.exp() - 1.0f); break;
+    case Activation::leaky_relu: v = (v > 0.0f).select(v, kLeakySlope * v); break;
   }
 }
 
 // d ← d ⊙ f'(y), with f' written in terms of the activation a = f(y).
 void multiply_derivative(Activation f, const float* a, float* d, std::size_t n) {
+  const Eigen::Map<const Eigen::ArrayXf> act(a, static_cast<Eigen::Index>(n));
+  Eigen::Map<Eigen::ArrayXf> delta(d, static_cast<Eigen::Index>(n));
   switch (f) {
-    case Activation::relu:
-      for (std::size_t i = 0; i < n; ++i) d[i] = a[i] > 0.0f ? d[i] : 0.0f;
-      break;
-    case Activation::tanh:
-      for (std::size_t i = 0; i < n; ++i) d[i] *= 1.0f - a[i] * a[i];
-      break;
-    case Activation::elu:
-      for (std::size_t i = 0; i < n; ++i) d[i] *= a[i] > 0.0f ? 1.0f : a[i] + 1.0f;
-      break;
-    case Activation::leaky_relu:
-      for (std::size_t i = 0; i < n; ++i) d[i] *= a[i] > 0.0f ? 1.0f : kLeakySlope;
-      break;
+    case Activation::relu: delta = (act > 0.0f).select(delta, 0.0f); break;
+    case Activation::tanh: delta *= 1.0f - act.square(); break;
+    case Activation::elu: delta *= (act > 0.0f).select(1.0f, act + 1.0f); break;
+    case Activation::leaky_relu: delta *= (act > 0.0f).select(1.0f, Eigen::ArrayXf::Constant(act.size(), kLeakySlope)); break;
   }
 }
 
