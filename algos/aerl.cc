@@ -86,7 +86,8 @@ long AerlAlgorithm::iterate() {
   const EarlyTerminationRule rl_rule{config_.early_termination && config_.rl_early_termination, config_.min_steps};
   const Evaluation rl = evaluate_rl(config_.rl_exploration, rl_rule);
   long steps = rl.steps;
-  if (!rl.stopped && rl.fitness > best_rl_) {
+  const bool finished = !rl.stopped && !rl.unstable;
+  if (finished && rl.fitness > best_rl_) {
     best_rl_ = rl.fitness;
     stagnant_ = 0;
   } else {
@@ -99,7 +100,7 @@ long AerlAlgorithm::iterate() {
   // Lines 10–11: the RL actor replaces the worst individual when it beats the best one.
   const int best = rank_population(population_).front();
   const bool beats = !population_[best].evaluated || population_[best].stopped || rl.fitness > population_[best].fitness;
-  if (!rl.stopped && beats) copy_rl_into(rank_population(population_).back(), rl.fitness);
+  if (finished && beats) copy_rl_into(rank_population(population_).back(), rl.fitness);
 
   // Line 12: one gradient update per environment step of this pass.
   gradient_steps(steps);
