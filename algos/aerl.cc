@@ -19,21 +19,17 @@ void AerlConfig::validate() const {
 }
 
 ConfigFields AerlConfig::fields() {
-  ConfigFields f = population.fields();
-  for (ConfigField& own : ConfigFields{
-           config_field("stagnation_k", stagnation_k),
-          config_field("min_steps", min_steps),
-          config_field("early_termination", early_termination),
-          config_field("rl_early_termination", rl_early_termination),
-          config_field("rl_exploration", rl_exploration),
-          config_field("adaptive_sigma", adaptive_sigma),
-          config_field("sigma_init", sigma_init),
-          config_field("sigma_upper_init", sigma_upper_init),
-          config_field("sigma_lower_init", sigma_lower_init),
-           config_field("poor_fraction", poor_fraction)}) {
-    f.push_back(std::move(own));
-  }
-  return f;
+  return concat(population.fields(),
+                {config_field("stagnation_k", stagnation_k),
+                 config_field("min_steps", min_steps),
+                 config_field("early_termination", early_termination),
+                 config_field("rl_early_termination", rl_early_termination),
+                 config_field("rl_exploration", rl_exploration),
+                 config_field("adaptive_sigma", adaptive_sigma),
+                 config_field("sigma_init", sigma_init),
+                 config_field("sigma_upper_init", sigma_upper_init),
+                 config_field("sigma_lower_init", sigma_lower_init),
+                 config_field("poor_fraction", poor_fraction)});
 }
 
 AerlAlgorithm::AerlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const AerlConfig& config, Rng rng)

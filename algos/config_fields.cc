@@ -4,6 +4,11 @@
 
 namespace aerl {
 
+ConfigFields concat(ConfigFields first, ConfigFields second) {
+  for (ConfigField& f : second) first.push_back(std::move(f));
+  return first;
+}
+
 void set_config_field(ConfigFields& fields, const std::string& key, const YAML::Node& value,
                       const std::string& where) {
   for (ConfigField& field : fields) {

@@ -66,6 +66,9 @@ inline ConfigField config_field(std::string name, Activation& ref) {
       [&ref] { return nlohmann::ordered_json(to_string(ref)); }};
 }
 
+/// `first` followed by `second`: the fields of a config made of others.
+ConfigFields concat(ConfigFields first, ConfigFields second);
+
 /// Sets field `key` of `fields` from `value`; throws std::invalid_argument naming an unknown key
 /// (with the known ones) or a bad value. `where` says where the key came from, for the message.
 void set_config_field(ConfigFields& fields, const std::string& key, const YAML::Node& value,

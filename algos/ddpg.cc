@@ -14,11 +14,9 @@ void DdpgConfig::validate() const {
 }
 
 ConfigFields DdpgConfig::fields() {
-  ConfigFields f = base.fields();
-  f.push_back(config_field("ou_theta", ou_theta));
-  f.push_back(config_field("ou_sigma", ou_sigma));
-  f.push_back(config_field("ou_scale", ou_scale));
-  return f;
+  return concat(base.fields(), {config_field("ou_theta", ou_theta),
+                                 config_field("ou_sigma", ou_sigma),
+                                 config_field("ou_scale", ou_scale)});
 }
 
 Ddpg::Ddpg(int obs_dim, int act_dim, const DdpgConfig& config, Rng rng)

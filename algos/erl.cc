@@ -25,22 +25,18 @@ void ErlConfig::validate() const {
 }
 
 ConfigFields ErlConfig::fields() {
-  ConfigFields f = population.fields();
-  for (ConfigField& own : ConfigFields{
-           config_field("tournament_size", tournament_size),
-          config_field("crossover_prob", crossover_prob),
-          config_field("mutation_prob", mutation_prob),
-          config_field("mutation_fraction", mutation_fraction),
-          config_field("mutation_strength", mutation_strength),
-          config_field("super_mutation_prob", super_mutation_prob),
-          config_field("super_mutation_strength", super_mutation_strength),
-          config_field("reset_prob", reset_prob),
-          config_field("weight_clamp", weight_clamp),
-          config_field("sync_period", sync_period),
-           config_field("episodes_per_individual", episodes_per_individual)}) {
-    f.push_back(std::move(own));
-  }
-  return f;
+  return concat(population.fields(),
+                {config_field("tournament_size", tournament_size),
+                 config_field("crossover_prob", crossover_prob),
+                 config_field("mutation_prob", mutation_prob),
+                 config_field("mutation_fraction", mutation_fraction),
+                 config_field("mutation_strength", mutation_strength),
+                 config_field("super_mutation_prob", super_mutation_prob),
+                 config_field("super_mutation_strength", super_mutation_strength),
+                 config_field("reset_prob", reset_prob),
+                 config_field("weight_clamp", weight_clamp),
+                 config_field("sync_period", sync_period),
+                 config_field("episodes_per_individual", episodes_per_individual)});
 }
 
 ErlAlgorithm::ErlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const ErlConfig& config, Rng rng)

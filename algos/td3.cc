@@ -15,12 +15,10 @@ void Td3Config::validate() const {
 }
 
 ConfigFields Td3Config::fields() {
-  ConfigFields f = base.fields();
-  f.push_back(config_field("policy_noise", policy_noise));
-  f.push_back(config_field("noise_clip", noise_clip));
-  f.push_back(config_field("policy_delay", policy_delay));
-  f.push_back(config_field("exploration_noise", exploration_noise));
-  return f;
+  return concat(base.fields(), {config_field("policy_noise", policy_noise),
+                                 config_field("noise_clip", noise_clip),
+                                 config_field("policy_delay", policy_delay),
+                                 config_field("exploration_noise", exploration_noise)});
 }
 
 Td3::Td3(int obs_dim, int act_dim, const Td3Config& config, Rng rng)

@@ -82,8 +82,8 @@ int main(int argc, char** argv) {
     aerl::AerlConfig config;
     aerl::TrainerConfig trainer;
     aerl::ConfigFields fields = learner.fields();
-    for (aerl::ConfigField& f : config.fields()) fields.push_back(std::move(f));
-    for (aerl::ConfigField& f : trainer.fields()) fields.push_back(std::move(f));
+    fields = aerl::concat(std::move(fields), config.fields());
+    fields = aerl::concat(std::move(fields), trainer.fields());
     aerl::apply_preset(data / "presets" / "aerl-td3.yml", entry.id, fields);
     tasks.push_back({&entry, policy, config.min_steps});
   }

@@ -69,9 +69,9 @@ Setup build(const TrainOptions& o, Env& env, TrainerConfig& trainer) {
   AlgorithmConfig algorithm_config;
   ConfigFields fields = learner_config.fields();
   if constexpr (!std::is_same_v<AlgorithmConfig, std::monostate>) {
-    for (ConfigField& f : algorithm_config.fields()) fields.push_back(std::move(f));
+    fields = concat(std::move(fields), algorithm_config.fields());
   }
-  for (ConfigField& f : trainer.fields()) fields.push_back(std::move(f));
+  fields = concat(std::move(fields), trainer.fields());
   apply_preset(std::filesystem::path(o.presets) / (o.algo + ".yml"), o.env, fields);
   trainer.steps = o.steps;
   if (o.eval_every > 0) trainer.eval_every = o.eval_every;

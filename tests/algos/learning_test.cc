@@ -31,9 +31,9 @@ double train(const std::string& algo, const std::string& env_id, long steps) {
   TrainerConfig trainer_config;
   ConfigFields fields = config.fields();
   if constexpr (std::is_same_v<AlgorithmConfig, AerlConfig>) {
-    for (ConfigField& f : algorithm_config.fields()) fields.push_back(std::move(f));
+    fields = concat(std::move(fields), algorithm_config.fields());
   }
-  for (ConfigField& f : trainer_config.fields()) fields.push_back(std::move(f));
+  fields = concat(std::move(fields), trainer_config.fields());
   apply_preset(fs::path(AERL_DATA_DIR) / "presets" / (algo + ".yml"), env_id, fields);
   trainer_config.steps = steps;
   auto env = make_env(env_id), eval_env = make_env(env_id);

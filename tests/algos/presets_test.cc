@@ -26,7 +26,7 @@ class PresetsTest : public ::testing::Test {
   void SetUp() override {
     file_ = fs::temp_directory_path() / ("aerl_preset_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".yml");
     fields_ = config_.fields();
-    for (ConfigField& f : trainer_.fields()) fields_.push_back(std::move(f));
+    fields_ = concat(std::move(fields_), trainer_.fields());
   }
   void TearDown() override { fs::remove(file_); }
   void write(const std::string& text) { std::ofstream(file_) << text; }
@@ -109,9 +109,9 @@ void load_shipped(const std::string& algo, const std::string& env) {
   TrainerConfig trainer;
   ConfigFields fields = config.fields();
   if constexpr (!std::is_same_v<AlgorithmConfig, TrainerConfig>) {
-    for (ConfigField& f : algorithm.fields()) fields.push_back(std::move(f));
+    fields = concat(std::move(fields), algorithm.fields());
   }
-  for (ConfigField& f : trainer.fields()) fields.push_back(std::move(f));
+  fields = concat(std::move(fields), trainer.fields());
   SCOPED_TRACE(algo + " " + env);
   EXPECT_NO_THROW(apply_preset(fs::path(AERL_DATA_DIR) / "presets" / (algo + ".yml"), env, fields));
   EXPECT_NO_THROW(config.validate());
