@@ -59,6 +59,19 @@ std::string describe_geom(const mjcf::Geom& g) {
   return "";
 }
 
+// The Bullet shape of a geom in its own frame, z along a capsule's or cylinder's axis.
+std::unique_ptr<btCollisionShape> primitive_shape(const mjcf::Geom& g) {
+  switch (g.type) {
+    case mjcf::GeomType::plane: return std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
+    case mjcf::GeomType::sphere: return std::make_unique<btSphereShape>(g.radius);
+    case mjcf::GeomType::box: return std::make_unique<btBoxShape>(g.half_extents);
+    case mjcf::GeomType::capsule: return std::make_unique<btCapsuleShapeZ>(g.radius, 2 * g.half_length);
+    case mjcf::GeomType::cylinder:
+      return std::make_unique<btCylinderShapeZ>(btVector3(g.radius, g.radius, g.half_length));
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 /// How one btMultiBody link (or the base) is set up, in the reference pose.
@@ -156,41 +169,22 @@ void MultibodyWorld::plan(const mjcf::Model& model) {
         std::unique_ptr<btCollisionShape> shape;
         btTransform local = g.frame;
         if (g.from_to) local = btTransform::getIdentity();
-        switch (g.type) {
-          case mjcf::GeomType::sphere:
-            shape = std::make_unique<btSphereShape>(g.radius);
-            break;
-          case mjcf::GeomType::box:
-            shape = std::make_unique<btBoxShape>(g.half_extents);
-            break;
-          case mjcf::GeomType::capsule:
-            if (g.from_to) {
-              const btVector3 ends[2] = {g.from, g.to};
-              const btScalar radii[2] = {g.radius, g.radius};
-              shape = std::make_unique<btMultiSphereShape>(ends, radii, 2);
-            } else {
-              shape = std::make_unique<btCapsuleShapeZ>(g.radius, 2 * g.half_length);
-            }
-            break;
-          case mjcf::GeomType::cylinder: {
-            auto cylinder =
-                std::make_unique<btCylinderShapeZ>(btVector3(g.radius, g.radius, g.half_length));
-            if (g.from_to) {
-              // A segment's cylinder: its z axis turned onto the segment, inside its own compound.
-              const btVector3 dir = (g.to - g.from).normalized();
-              auto inner = std::make_unique<btCompoundShape>();
-              inner->addChildShape(
-                  btTransform(shortestArcQuat(btVector3(0, 0, 1), dir), 0.5 * (g.from + g.to)),
-                  cylinder.get());
-              shapes_.push_back(std::move(cylinder));
-              shape = std::move(inner);
-            } else {
-              shape = std::move(cylinder);
-            }
-            break;
-          }
-          case mjcf::GeomType::plane:
-            break;  // the loader keeps planes in the world body
+        if (g.from_to && g.type == mjcf::GeomType::capsule) {
+          // PyBullet's segment capsule: two spheres at the ends and their hull.
+          const btVector3 ends[2] = {g.from, g.to};
+          const btScalar radii[2] = {g.radius, g.radius};
+          shape = std::make_unique<btMultiSphereShape>(ends, radii, 2);
+        } else if (g.from_to && g.type == mjcf::GeomType::cylinder) {
+          // A segment's cylinder: its z axis turned onto the segment, inside its own compound.
+          auto cylinder = primitive_shape(g);
+          auto inner = std::make_unique<btCompoundShape>();
+          inner->addChildShape(
+              btTransform(shortestArcQuat(btVector3(0, 0, 1), (g.to - g.from).normalized()), 0.5 * (g.from + g.to)),
+              cylinder.get());
+          shapes_.push_back(std::move(cylinder));
+          shape = std::move(inner);
+        } else if (g.type != mjcf::GeomType::plane) {  // the loader keeps planes in the world body
+          shape = primitive_shape(g);
         }
         compound->addChildShape(to_com * local, shape.get());
         shapes_.push_back(std::move(shape));
@@ -333,24 +327,7 @@ void MultibodyWorld::reset() {
                static_group, static_mask);
   }
   for (const auto& g : model_->world_geoms) {
-    std::unique_ptr<btCollisionShape> shape;
-    switch (g.type) {
-      case mjcf::GeomType::plane:
-        shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
-        break;
-      case mjcf::GeomType::sphere:
-        shape = std::make_unique<btSphereShape>(g.radius);
-        break;
-      case mjcf::GeomType::box:
-        shape = std::make_unique<btBoxShape>(g.half_extents);
-        break;
-      case mjcf::GeomType::capsule:
-        shape = std::make_unique<btCapsuleShapeZ>(g.radius, 2 * g.half_length);
-        break;
-      case mjcf::GeomType::cylinder:
-        shape = std::make_unique<btCylinderShapeZ>(btVector3(g.radius, g.radius, g.half_length));
-        break;
-    }
+    std::unique_ptr<btCollisionShape> shape = primitive_shape(g);
     btTransform at = g.frame;
     if (g.from_to)
       at.setRotation(shortestArcQuat(btVector3(0, 0, 1), (g.to - g.from).normalized()));
