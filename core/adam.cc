@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/Core>
+
 namespace aerl {
 
 void AdamConfig::validate() const {
@@ -27,12 +29,12 @@ Adam::Adam(std::size_t parameter_count, AdamConfig config)
 }
 
 float clip_grad_norm(std::span<float> grads, float max_norm) {
-  double sq = 0.0;
-  for (float g : grads) sq += static_cast<double>(g) * g;
+  const Eigen::Map<const Eigen::ArrayXf> g(grads.data(), static_cast<Eigen::Index>(grads.size()));
+  const double sq = g.cast<double>().square().sum();
   const float norm = static_cast<float>(std::sqrt(sq));
   if (max_norm > 0.0f && norm > max_norm) {
     const float scale = max_norm / (norm + 1e-6f);
-    for (float& g : grads) g *= scale;
+    for (float& x : grads) x *= scale;
   }
   return norm;
 }
@@ -46,11 +48,13 @@ float Adam::step(std::span<float> params, std::span<float> grads) {
   const float correction2 = 1.0f - static_cast<float>(std::pow(b2, t_));
   const float step_size = config_.learning_rate / correction1;
   const float root_correction2 = std::sqrt(correction2);
-  for (std::size_t i = 0; i < params.size(); ++i) {
-    m_[i] = b1 * m_[i] + (1.0f - b1) * grads[i];
-    v_[i] = b2 * v_[i] + (1.0f - b2) * grads[i] * grads[i];
-    params[i] -= step_size * m_[i] / (std::sqrt(v_[i]) / root_correction2 + config_.epsilon);
-  }
+  // Array expressions so that Eigen runs the update on SIMD packets.
+  Eigen::Map<Eigen::ArrayXf> p(params.data(), static_cast<Eigen::Index>(params.size()));
+  const Eigen::Map<const Eigen::ArrayXf> g(grads.data(), p.size());
+  Eigen::Map<Eigen::ArrayXf> m(m_.data(), p.size()), v(v_.data(), p.size());
+  m = b1 * m + (1.0f - b1) * g;
+  v = b2 * v + (1.0f - b2) * g.square();
+  p -= step_size * m / (v.sqrt() / root_correction2 + config_.epsilon);
   return norm;
 }
 

@@ -10,26 +10,28 @@ namespace {
 constexpr float kLayerNormEps = 1e-5f;  // PyTorch's LayerNorm default.
 constexpr float kLeakySlope = 0.01f;    // PyTorch's LeakyReLU default.
 
-// a = f(y) in place over n values, with Eigen's vectorised tanh and exp (ELU's exp(y) − 1 is
-// within 1e-7 of expm1 in float32).
+// a = f(y) in place over n values. Every case is written without `select` (which Eigen 3.4
+// evaluates one coefficient at a time, calling the scalar expf) so that it runs on SIMD packets:
+// ELU = max(y, 0) + exp(min(y, 0)) − 1 (exp(y) − 1 is within 1e-7 of expm1 in float32) and
+// leaky ReLU = max(y, slope·y) for a slope below 1.
 void activate(Activation a, float* y, std::size_t n) {
   Eigen::Map<Eigen::ArrayXf> v(y, static_cast<Eigen::Index>(n));
   switch (a) {
     case Activation::relu: v = v.max(0.0f); break;
     case Activation::tanh: v = v.tanh(); break;
-    case Activation::elu: v = (v > 0.0f).select(v, v.exp() - 1.0f); break;
-    case Activation::leaky_relu: v = (v > 0.0f).select(v, kLeakySlope * v); break;
+    case Activation::elu: v = v.max(0.0f) + (v.min(0.0f).exp() - 1.0f); break;
+    case Activation::leaky_relu: v = v.max(kLeakySlope * v); break;
   }
 }
 
-// d ← d ⊙ f'(y), with f' written in terms of the activation a = f(y).
+// d ← d ⊙ f'(y), with f' written in terms of the activation a = f(y); ELU's is min(a + 1, 1).
 void multiply_derivative(Activation f, const float* a, float* d, std::size_t n) {
   const Eigen::Map<const Eigen::ArrayXf> act(a, static_cast<Eigen::Index>(n));
   Eigen::Map<Eigen::ArrayXf> delta(d, static_cast<Eigen::Index>(n));
   switch (f) {
     case Activation::relu: delta = (act > 0.0f).select(delta, 0.0f); break;
     case Activation::tanh: delta *= 1.0f - act.square(); break;
-    case Activation::elu: delta *= (act > 0.0f).select(1.0f, act + 1.0f); break;
+    case Activation::elu: delta *= (act + 1.0f).min(1.0f); break;
     case Activation::leaky_relu: delta *= (act > 0.0f).select(1.0f, Eigen::ArrayXf::Constant(act.size(), kLeakySlope)); break;
   }
 }
