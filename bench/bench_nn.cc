@@ -1,4 +1,4 @@
-// bench_nn: forward and backward passes of the shapes the algorithms use, a whole TD3 update,
+// bench_nn: forward and backward passes of the shapes the algorithms use, whole TD3 and DDPG updates,
 // acting with one observation, and a bare single-threaded sgemm as the peak to compare with.
 // `gflops` counts 2·m·n·k per matrix product.
 
@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "algos/ddpg.h"
 #include "algos/td3.h"
 #include "bench/ratio_reporter.h"
 #include "core/mlp.h"
@@ -92,13 +93,14 @@ void BM_ActOne(benchmark::State& state) {
 }
 BENCHMARK(BM_ActOne);
 
-// A whole TD3 update as its reference makes it: twin 256-256 critics and targets, the actor and
-// targets every second update, batch 256, observation 17, action 6.
-void BM_Td3Update(benchmark::State& state) {
+// A whole learner update on a buffer of 100k random transitions (observation 17, action 6),
+// counting the FLOPs of the products it made.
+template <class Learner, class Config>
+void learner_update(benchmark::State& state) {
   const int obs = 17, act = 6;
-  aerl::Td3Config config;
+  Config config;
   config.base.buffer_size = 100'000;
-  aerl::Td3 td3(obs, act, config, aerl::Rng(4));
+  Learner learner(obs, act, config, aerl::Rng(4));
   aerl::ReplayBuffer buffer(100'000, obs, act);
   aerl::Rng rng(5);
   std::vector<float> s(obs), a(act), s2(obs);
@@ -110,13 +112,21 @@ void BM_Td3Update(benchmark::State& state) {
   }
   double flops = 0.0;
   for (auto _ : state) {
-    td3.update(buffer);
-    flops += td3.last_update_flops();
+    learner.update(buffer);
+    flops += learner.last_update_flops();
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["gflops"] = benchmark::Counter(flops / 1e9, benchmark::Counter::kIsRate);
 }
+
+// TD3 as its reference makes it: twin 256-256 critics and targets, the actor and targets every
+// second update, batch 256.
+void BM_Td3Update(benchmark::State& state) { learner_update<aerl::Td3, aerl::Td3Config>(state); }
 BENCHMARK(BM_Td3Update)->Unit(benchmark::kMillisecond);
+
+// DDPG as ERL runs it: 128-128 tanh actor and 400-300 ELU critic, both with layer norm, batch 128.
+void BM_DdpgUpdate(benchmark::State& state) { learner_update<aerl::Ddpg, aerl::DdpgConfig>(state); }
+BENCHMARK(BM_DdpgUpdate)->Unit(benchmark::kMillisecond);
 
 // The bare single-threaded sgemm (Eigen, the same build flags) of the TD3 update's largest
 // products: 256 × 256 by 256 × 256.
@@ -147,6 +157,8 @@ int main(int argc, char** argv) {
   }
   aerl::bench::RatioReporter reporter;
   reporter.add_ratio("TD3 update gflops / sgemm 256 gflops", "BM_Td3Update", "BM_SgemmPeak/256",
+                     aerl::bench::RatioReporter::Kind::fraction);
+  reporter.add_ratio("DDPG update gflops / sgemm 256 gflops", "BM_DdpgUpdate", "BM_SgemmPeak/256",
                      aerl::bench::RatioReporter::Kind::fraction);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
