@@ -20,6 +20,7 @@ add_executable(aerl
   describe_command.cc
   envs_command.cc
   policy_factory.cc
+  report_command.cc
   rollout_command.cc
   spec_json.cc
   stop_signal.cc

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   aerl::cli::add_train_command(app);
   aerl::cli::add_compare_command(app);
   aerl::cli::add_describe_command(app);
+  aerl::cli::add_report_command(app);
 
   try {
     // CLI11 would report an unknown first word as a missing subcommand; name it instead.

@@ -20,4 +20,7 @@ void add_compare_command(CLI::App& app);
 /// `aerl describe`: one environment's spaces and limits; a robot's links, joints and masses.
 void add_describe_command(CLI::App& app);
 
+/// `aerl report`: tabulates finished runs by environment, algorithm and budget.
+void add_report_command(CLI::App& app);
+
 }  // namespace aerl::cli

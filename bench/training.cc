@@ -41,6 +41,7 @@ nlohmann::ordered_json run_metadata(const TrainOptions& o) {
   return {{"algo", o.algo},
           {"env", o.env},
           {"seed", o.seed},
+          {"overrides", o.overrides},
           {"git_revision", build_info::kGitRevision},
           {"host", host},
           {"started_at", started},

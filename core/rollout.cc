@@ -1,6 +1,7 @@
 #include "core/rollout.h"
 
 #include <cmath>
+#include <vector>
 
 namespace aerl {
 
@@ -30,15 +31,21 @@ Episode run_episode(Env& env, Policy& policy, std::uint64_t seed, const StepObse
   }
 }
 
-ReturnStats return_stats(std::span<const Episode> episodes) {
+ReturnStats mean_std(std::span<const double> values) {
   ReturnStats stats;
-  if (episodes.empty()) return stats;
-  for (const Episode& e : episodes) stats.mean += e.total_reward;
-  stats.mean /= static_cast<double>(episodes.size());
+  if (values.empty()) return stats;
+  for (double v : values) stats.mean += v;
+  stats.mean /= static_cast<double>(values.size());
   double sq = 0.0;
-  for (const Episode& e : episodes) sq += (e.total_reward - stats.mean) * (e.total_reward - stats.mean);
-  stats.std = std::sqrt(sq / static_cast<double>(episodes.size()));
+  for (double v : values) sq += (v - stats.mean) * (v - stats.mean);
+  stats.std = std::sqrt(sq / static_cast<double>(values.size()));
   return stats;
+}
+
+ReturnStats return_stats(std::span<const Episode> episodes) {
+  std::vector<double> returns;
+  for (const Episode& e : episodes) returns.push_back(e.total_reward);
+  return mean_std(returns);
 }
 
 }  // namespace aerl

@@ -35,6 +35,9 @@ struct ReturnStats {
   double std = 0.0;   ///< Standard deviation of the returns.
 };
 
+/// Mean and population standard deviation of `values` (zeros for none).
+ReturnStats mean_std(std::span<const double> values);
+
 /// Statistics of the returns of `episodes` (zeros for none).
 ReturnStats return_stats(std::span<const Episode> episodes);
 

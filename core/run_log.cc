@@ -3,6 +3,8 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -52,6 +54,54 @@ RunLog::Table RunLog::table(const std::string& name, const std::vector<std::stri
 
 void RunLog::write(const std::string& name, const std::string& text) const {
   write_file_atomically(dir_ / name, text);
+}
+
+int CsvTable::column(const std::string& name) const {
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (columns[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+CsvTable read_csv_table(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read '" + path.string() + "'");
+  auto cells = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream parts(line);
+    for (std::string cell; std::getline(parts, cell, ',');) out.push_back(cell);
+    if (!line.empty() && line.back() == ',') out.emplace_back();
+    return out;
+  };
+  CsvTable table;
+  std::string line;
+  if (!std::getline(in, line) || line.empty()) throw std::runtime_error("'" + path.string() + "' has no header");
+  table.columns = cells(line);
+  for (int number = 2; std::getline(in, line); ++number) {
+    const auto where = [&] { return "'" + path.string() + "' line " + std::to_string(number); };
+    const std::vector<std::string> row = cells(line);
+    if (row.size() != table.columns.size()) {
+      throw std::runtime_error(where() + " has " + std::to_string(row.size()) + " cells, the header " +
+                               std::to_string(table.columns.size()));
+    }
+    std::vector<double>& values = table.rows.emplace_back();
+    for (const std::string& cell : row) {
+      if (cell.empty()) {
+        values.push_back(std::nan(""));
+        continue;
+      }
+      std::size_t used = 0;
+      double v = 0.0;
+      try {
+        v = std::stod(cell, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != cell.size()) throw std::runtime_error(where() + ": '" + cell + "' is not a number");
+      values.push_back(v);
+    }
+  }
+  return table;
 }
 
 }  // namespace aerl

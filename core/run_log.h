@@ -1,5 +1,6 @@
 #pragma once
-/// @file The files of one training run: progress.csv (one row per evaluation) and JSON files.
+/// @file The files of one training run: progress.csv (one row per evaluation) and JSON files,
+/// and reading such a table back.
 
 #include <filesystem>
 #include <string>
@@ -44,5 +45,17 @@ class RunLog {
  private:
   std::filesystem::path dir_;
 };
+
+/// A CSV table read back: its header and its rows of numbers (an empty cell reads as NaN).
+struct CsvTable {
+  std::vector<std::string> columns;         ///< The header.
+  std::vector<std::vector<double>> rows;    ///< One vector per row, as many values as columns.
+  /// Index of column `name`, or -1 when the table has none.
+  [[nodiscard]] int column(const std::string& name) const;
+};
+
+/// Reads a table as RunLog::Table writes it; throws std::runtime_error naming the file and line
+/// when it cannot be read, a row has the wrong number of cells or a cell is not a number.
+CsvTable read_csv_table(const std::filesystem::path& path);
 
 }  // namespace aerl

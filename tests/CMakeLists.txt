@@ -20,7 +20,7 @@ aerl_add_test(core_test
   SOURCES core/adam_test.cc core/adaptive_mutation_test.cc core/checkpoint_test.cc
           core/early_termination_test.cc core/env_test.cc core/mlp_policy_test.cc core/policy_test.cc
           core/population_test.cc core/replay_buffer_test.cc core/rng_test.cc core/rollout_test.cc
-          core/spaces_test.cc
+          core/run_log_test.cc core/spaces_test.cc
   LIBS aerl_core)
 # Apart, because it replaces the global operator new to count allocations.
 aerl_add_test(mlp_test SOURCES core/mlp_test.cc LIBS aerl_core)

@@ -61,7 +61,7 @@ class CliTest : public ::testing::Test {
 
 TEST_F(CliTest, HelpOnEveryCommand) {
   for (const std::string args :
-       {"--help", "envs --help", "rollout --help", "describe --help", "train --help", "compare --help"}) {
+       {"--help", "envs --help", "rollout --help", "describe --help", "train --help", "compare --help", "report --help"}) {
     const Result r = run(args);
     EXPECT_EQ(r.code, 0) << args;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << args << "\n" << r.out;
@@ -266,6 +266,43 @@ TEST_F(CliTest, CompareTabulatesEveryEntry) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("pop steps saved"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(dir_ / "cmp" / "aerl-td3_actor_hidden_[8]_critic_hidden_[8]_eval_episodes_1_stagnation_k_0_population_size_2_elite_fraction_0.5" / "sigma.csv"));
+}
+
+TEST_F(CliTest, ReportGroupsSeedsAndRefusesWhatIsNotARun) {
+  const std::string tiny = " --env Pendulum-v1 --steps 400 --eval-every 200 --set actor_hidden=[8] --set critic_hidden=[8]"
+                           " --set eval_episodes=1";
+  for (const char* seed : {"0", "1"}) {
+    ASSERT_EQ(run(std::string("train --algo td3 --seed ") + seed + tiny + " --out " + (dir_ / "runs" / seed).string()).code, 0);
+  }
+  ASSERT_EQ(run("train --algo aerl-td3 --set stagnation_k=0 --set population_size=2 --set elite_fraction=0.5" + tiny +
+                " --out " + (dir_ / "runs" / "aerl").string()).code, 0);
+  const Result r = run("report " + (dir_ / "runs").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  // The two TD3 seeds form one row whose mean and std are those of their last evaluations.
+  double finals[2];
+  for (int s = 0; s < 2; ++s) {
+    std::ifstream progress(dir_ / "runs" / std::to_string(s) / "progress.csv");
+    std::string line, last;
+    while (std::getline(progress, line)) last = line;
+    std::stringstream cells(last);
+    std::string cell;
+    for (int column = 0; column <= 4; ++column) std::getline(cells, cell, ',');  // eval_mean
+    finals[s] = std::stod(cell);
+  }
+  char expected[128];
+  std::snprintf(expected, sizeof expected, "| s0 %.1f, s1 %.1f | %.1f ± %.1f |", finals[0], finals[1],
+                (finals[0] + finals[1]) / 2, std::abs(finals[0] - finals[1]) / 2);
+  const std::string td3_row = "| Pendulum-v1 | td3:actor_hidden=[8]:critic_hidden=[8]:eval_episodes=1 | 400 ";
+  EXPECT_NE(r.out.find(td3_row), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(expected), std::string::npos) << expected << "\n" << r.out;
+  EXPECT_NE(r.out.find("| Pendulum-v1 | aerl-td3:stagnation_k=0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("s0 0.1 → "), std::string::npos) << "σ's path: " << r.out;
+
+  expect_usage_error("report " + (dir_ / "absent").string(), "neither a run directory");
+  fs::create_directories(dir_ / "empty");
+  expect_usage_error("report " + (dir_ / "empty").string(), "holds no run");
+  std::ofstream(dir_ / "runs" / "0" / "progress.csv") << "steps,eval_mean\n10,oops\n";
+  expect_usage_error("report " + (dir_ / "runs").string(), "'oops' is not a number");
 }
 
 }  // namespace
