@@ -33,7 +33,9 @@ struct SigmaPath {
 
 /// What the report needs of one run directory.
 struct RunRecord {
-  std::string env, label;
+  std::string env, algo;
+  std::string label;       ///< The algorithm and what tells its configuration from the others'.
+  nlohmann::json config;   ///< The resolved configuration.
   long budget = 0;
   long seed = 0;
   long steps = 0;  ///< Steps of the last row: below the budget for a run still going or stopped.
@@ -72,8 +74,8 @@ RunRecord read_run(const fs::path& dir) {
     config = nlohmann::json::parse(in);
     RunRecord r;
     r.env = config.at("env").get<std::string>();
-    r.label = config.at("algo").get<std::string>();
-    for (const auto& o : config.value("overrides", nlohmann::json::array())) r.label += ":" + o.get<std::string>();
+    r.algo = config.at("algo").get<std::string>();
+    r.config = config.at("config");
     r.seed = config.at("seed").get<long>();
     r.budget = config.at("config").at("steps").get<long>();
     const CsvTable progress = read_csv_table(dir / "progress.csv");
@@ -131,7 +133,40 @@ std::string format(const char* pattern, auto... values) {
   return text;
 }
 
-void print_report(const std::vector<RunRecord>& runs) {
+// Labels each run with its algorithm and, where runs of one env, algorithm and budget were
+// configured differently, the keys whose values differ among them (e.g. "aerl-td3
+// (adaptive_sigma=false, sigma_init=0.5)"): the configuration tells variants apart, however
+// they were asked for.
+void label_variants(std::vector<RunRecord>& runs) {
+  std::map<std::tuple<std::string, std::string, long>, std::vector<RunRecord*>> same_task;
+  for (RunRecord& r : runs) same_task[{r.env, r.algo, r.budget}].push_back(&r);
+  for (auto& [key, members] : same_task) {
+    std::vector<std::string> differing;
+    for (const RunRecord* a : members) {
+      for (const auto& [name, value] : a->config.items()) {
+        if (std::find(differing.begin(), differing.end(), name) != differing.end()) continue;
+        for (const RunRecord* b : members) {
+          if (b->config.value(name, nlohmann::json()) != value) {
+            differing.push_back(name);
+            break;
+          }
+        }
+      }
+    }
+    for (RunRecord* r : members) {
+      r->label = r->algo;
+      std::string diff;
+      for (const std::string& name : differing) {
+        const nlohmann::json v = r->config.value(name, nlohmann::json());
+        diff += (diff.empty() ? "" : ", ") + name + "=" + (v.is_number_float() ? format("%g", v.get<double>()) : v.dump());
+      }
+      if (!diff.empty()) r->label += " (" + diff + ")";
+    }
+  }
+}
+
+void print_report(std::vector<RunRecord> runs) {
+  label_variants(runs);
   std::map<std::tuple<std::string, std::string, long>, std::vector<const RunRecord*>> groups;
   for (const RunRecord& r : runs) groups[{r.env, r.label, r.budget}].push_back(&r);
   std::printf("| env | algorithm | budget | final evaluation by seed | mean ± std over seeds | best evaluation, mean | "
@@ -173,9 +208,11 @@ void add_report_command(CLI::App& app) {
       "report", "Tabulate runs (Markdown): final evaluation by seed and over seeds, steps saved, σ's path");
   cmd->add_option("runs", *paths, "Run directories, or directories holding run directories")->required();
   cmd->footer(
-      "Runs are grouped by environment, algorithm (with its --set overrides) and budget. The final evaluation is\n"
-      "progress.csv's last row (5 episodes without noise), marked when that row is short of the budget; ± is the population std over seeds; population steps\n"
-      "saved is the share early termination saved of what the population's evaluations would have taken.");
+      "Runs are grouped by environment, algorithm, configuration and budget; runs of one algorithm configured\n"
+      "differently are labelled with the keys whose values differ among them. The final evaluation is\n"
+      "progress.csv's last row (5 episodes without noise), marked when that row is short of the budget;\n"
+      "± is the population std over seeds; population steps saved is the share early termination saved\n"
+      "of what the population's evaluations would have taken.");
   cmd->callback([paths] { print_report(collect(*paths)); });
 }
 

@@ -9,8 +9,11 @@ function(aerl_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE AERL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   if(T_LABELS)
-    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30
-                         PROPERTIES LABELS "${T_LABELS}" TIMEOUT 1800)
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 1800)
+    # The labels are set once the tests are discovered: gtest_discover_tests would split a list.
+    set(script "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+    file(WRITE "${script}" "set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
   else()
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
   endif()
@@ -32,6 +35,7 @@ aerl_add_test(algos_test
   SOURCES algos/actor_critic_test.cc algos/aerl_test.cc algos/presets_test.cc algos/trainer_test.cc
   LIBS aerl_algos aerl_envs)
 aerl_add_test(learning_test SOURCES algos/learning_test.cc LIBS aerl_algos aerl_envs LABELS learning)
+aerl_add_test(sparse_reward_test SOURCES algos/sparse_reward_test.cc LIBS aerl_algos aerl_envs LABELS learning slow)
 aerl_add_test(cli_test SOURCES bench/cli_test.cc LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>")
 add_dependencies(cli_test aerl)

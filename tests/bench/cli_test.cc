@@ -274,11 +274,13 @@ TEST_F(CliTest, ReportGroupsSeedsAndRefusesWhatIsNotARun) {
   for (const char* seed : {"0", "1"}) {
     ASSERT_EQ(run(std::string("train --algo td3 --seed ") + seed + tiny + " --out " + (dir_ / "runs" / seed).string()).code, 0);
   }
+  ASSERT_EQ(run("train --algo td3 --set gamma=0.5" + tiny + " --out " + (dir_ / "runs" / "variant").string()).code, 0);
   ASSERT_EQ(run("train --algo aerl-td3 --set stagnation_k=0 --set population_size=2 --set elite_fraction=0.5" + tiny +
                 " --out " + (dir_ / "runs" / "aerl").string()).code, 0);
   const Result r = run("report " + (dir_ / "runs").string());
   ASSERT_EQ(r.code, 0) << r.err;
-  // The two TD3 seeds form one row whose mean and std are those of their last evaluations.
+  // The two TD3 seeds of one configuration form one row whose mean and std are those of their last
+  // evaluations; the TD3 run configured otherwise is a row of its own, each labelled by the key that differs.
   double finals[2];
   for (int s = 0; s < 2; ++s) {
     std::ifstream progress(dir_ / "runs" / std::to_string(s) / "progress.csv");
@@ -292,10 +294,11 @@ TEST_F(CliTest, ReportGroupsSeedsAndRefusesWhatIsNotARun) {
   char expected[128];
   std::snprintf(expected, sizeof expected, "| s0 %.1f, s1 %.1f | %.1f ± %.1f |", finals[0], finals[1],
                 (finals[0] + finals[1]) / 2, std::abs(finals[0] - finals[1]) / 2);
-  const std::string td3_row = "| Pendulum-v1 | td3:actor_hidden=[8]:critic_hidden=[8]:eval_episodes=1 | 400 ";
+  const std::string td3_row = "| Pendulum-v1 | td3 (gamma=0.98) | 400 ";
   EXPECT_NE(r.out.find(td3_row), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(expected), std::string::npos) << expected << "\n" << r.out;
-  EXPECT_NE(r.out.find("| Pendulum-v1 | aerl-td3:stagnation_k=0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| Pendulum-v1 | td3 (gamma=0.5) | 400 | s0 "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| Pendulum-v1 | aerl-td3 | 400 | s0 "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("s0 0.1 → "), std::string::npos) << "σ's path: " << r.out;
 
   expect_usage_error("report " + (dir_ / "absent").string(), "neither a run directory");
