@@ -268,6 +268,18 @@ TEST_F(CliTest, CompareTabulatesEveryEntry) {
   EXPECT_TRUE(fs::exists(dir_ / "cmp" / "aerl-td3_actor_hidden_[8]_critic_hidden_[8]_eval_episodes_1_stagnation_k_0_population_size_2_elite_fraction_0.5" / "sigma.csv"));
 }
 
+// The policies bench_early_termination mutates are trained ones: each still earns, over episodes
+// of seeds 0–4, well above what its env gives an untrained policy (measured: 266.8, 291.7, 2140.9).
+TEST_F(CliTest, ShippedPoliciesAreTrained) {
+  for (const auto& [env, floor] : {std::pair{"LunarLanderContinuous-v3", 200.0}, std::pair{"BipedalWalker-v3", 250.0},
+                                   std::pair{"HalfCheetahBulletEnv-v0", 1800.0}}) {
+    const Result r = run(std::string("rollout --episodes 5 --seed 0 --json --env ") + env + " --policy " + AERL_DATA_DIR +
+                         "/policies/" + env + ".ckpt");
+    ASSERT_EQ(r.code, 0) << env << ": " << r.err;
+    EXPECT_GE(nlohmann::json::parse(r.out)["mean_return"].get<double>(), floor) << env;
+  }
+}
+
 TEST_F(CliTest, ReportGroupsSeedsAndRefusesWhatIsNotARun) {
   const std::string tiny = " --env Pendulum-v1 --steps 400 --eval-every 200 --set actor_hidden=[8] --set critic_hidden=[8]"
                            " --set eval_episodes=1";
