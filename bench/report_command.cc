@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -39,7 +40,7 @@ struct RunRecord {
   long budget = 0;
   long seed = 0;
   long steps = 0;  ///< Steps of the last row: below the budget for a run still going or stopped.
-  double final_mean = 0.0, final_std = 0.0, best_mean = 0.0, wall_s = 0.0;
+  double final_mean = 0.0, best_mean = 0.0, wall_s = 0.0;
   long pop_steps = 0, pop_steps_saved = 0;
   bool evolutionary = false;
   std::optional<SigmaPath> sigma;
@@ -80,13 +81,12 @@ RunRecord read_run(const fs::path& dir) {
     r.budget = config.at("config").at("steps").get<long>();
     const CsvTable progress = read_csv_table(dir / "progress.csv");
     if (progress.rows.empty()) throw std::runtime_error("'" + (dir / "progress.csv").string() + "' has no evaluation yet");
-    r.steps = static_cast<long>(last_value(progress, "steps"));
-    r.final_mean = last_value(progress, "eval_mean");
-    r.final_std = last_value(progress, "eval_std");
-    r.wall_s = last_value(progress, "wall_s");
-    r.best_mean = -std::numeric_limits<double>::infinity();
     const int e = progress.column("eval_mean");
     if (e < 0) throw std::runtime_error("'" + (dir / "progress.csv").string() + "' has no eval_mean column");
+    r.steps = static_cast<long>(last_value(progress, "steps"));
+    r.final_mean = last_value(progress, "eval_mean");
+    r.wall_s = last_value(progress, "wall_s");
+    r.best_mean = -std::numeric_limits<double>::infinity();
     for (const auto& row : progress.rows) r.best_mean = std::max(r.best_mean, row[e]);
     r.evolutionary = progress.column("pop_steps") >= 0;
     if (r.evolutionary) {
