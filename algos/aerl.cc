@@ -46,7 +46,7 @@ long AerlAlgorithm::run_generation() {
     update_strength(strength_, increase_);
     used = increase_;
   }
-  const std::vector<int> ranked = rank_population(population_);
+  const std::vector<int> ranked = rank_population(population_, config_.population.stopped_last);
   const int n_elites = config_.population.elites();
   elites_.assign(ranked.begin(), ranked.begin() + n_elites);
   for (std::size_t k = n_elites; k < ranked.size(); ++k) {
@@ -94,9 +94,10 @@ long AerlAlgorithm::iterate() {
   if (stagnant_ >= config_.stagnation_k) steps += run_generation();
 
   // Lines 10–11: the RL actor replaces the worst individual when it beats the best one.
-  const int best = rank_population(population_).front();
-  const bool beats = !population_[best].evaluated || population_[best].stopped || rl.fitness > population_[best].fitness;
-  if (finished && beats) copy_rl_into(rank_population(population_).back(), rl.fitness);
+  const std::vector<int> ranked = rank_population(population_, config_.population.stopped_last);
+  const Individual& best = population_[ranked.front()];
+  const bool beats = !best.evaluated || (best.stopped && config_.population.stopped_last) || rl.fitness > best.fitness;
+  if (finished && beats) copy_rl_into(ranked.back(), rl.fitness);
 
   // Line 12: one gradient update per environment step of this pass.
   gradient_steps(steps);

@@ -18,7 +18,8 @@ void PopulationConfig::validate() const {
 }
 
 ConfigFields PopulationConfig::fields() {
-  return {config_field("population_size", population_size), config_field("elite_fraction", elite_fraction)};
+  return {config_field("population_size", population_size), config_field("elite_fraction", elite_fraction),
+          config_field("stopped_last", stopped_last)};
 }
 
 int PopulationConfig::elites() const {
@@ -44,7 +45,7 @@ EvolutionaryAlgorithm::EvolutionaryAlgorithm(std::unique_ptr<ActorCritic> learne
 }
 
 const Mlp& EvolutionaryAlgorithm::evaluation_actor() const {
-  const int best = rank_population(population_).front();
+  const int best = rank_population(population_, population_config_.stopped_last).front();
   return population_[best].evaluated ? population_[best].actor : learner_->actor();
 }
 

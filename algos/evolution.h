@@ -21,6 +21,10 @@ namespace aerl {
 struct PopulationConfig {
   int population_size = 10;     ///< Actors in the population.
   double elite_fraction = 0.1;  ///< Fraction kept as elites (ERL: Hopper, Ant 0.3; Walker2d 0.2).
+  /// How an evaluation stopped early ranks (selection, the evaluated best, the RL-actor copy):
+  /// below every finished one (true: its partial return is not a fitness) or by its partial
+  /// return like any other (false: Algorithm 2 returns the reward accumulated so far).
+  bool stopped_last = true;
   /// Throws std::invalid_argument naming the field and value when one is out of range.
   void validate() const;
   /// The named fields.

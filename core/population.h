@@ -17,12 +17,13 @@ struct Individual {
   bool stopped = false;      ///< Its last evaluation was stopped early (fitness is partial).
 };
 
-/// True when `a` ranks above `b`: a finished evaluation ranks above a stopped one whatever the
-/// returns (a stopped return is partial, not a fitness), an evaluated individual above an
-/// unevaluated one; within a class, the higher fitness wins.
-bool ranks_above(const Individual& a, const Individual& b);
+/// True when `a` ranks above `b`: an evaluated individual above an unevaluated one; with
+/// `stopped_last`, a finished evaluation above a stopped one whatever the returns (a stopped
+/// return is partial, not a fitness), else finished and stopped ones by their returns alike;
+/// within a class, the higher fitness wins.
+bool ranks_above(const Individual& a, const Individual& b, bool stopped_last = true);
 
 /// Indices of `population`, best first by ranks_above (ties keep index order).
-std::vector<int> rank_population(std::span<const Individual> population);
+std::vector<int> rank_population(std::span<const Individual> population, bool stopped_last = true);
 
 }  // namespace aerl

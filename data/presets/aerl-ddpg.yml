@@ -7,12 +7,15 @@
 #   adapted after the first evaluated generation; a child is "poor" when it was stopped or its
 #   fitness < f_e - 0.5 |f_e| (sign-safe "half of the elites' fitness"); the RL actor's
 #   evaluation uses its exploration noise, feeds avg and may be stopped; one gradient update per
-#   environment step of each iteration; random start steps are not used (learning_starts only).
+#   environment step of each iteration; random start steps are not used (learning_starts only);
+#   a stopped evaluation ranks below every finished one (stopped_last; false ranks it by its
+#   partial return -- see README, LunarLander).
 base: ddpg
 
 defaults:
   population_size: 10
   elite_fraction: 0.1
+  stopped_last: true
   stagnation_k: 10
   min_steps: 50
   early_termination: true

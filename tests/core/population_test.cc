@@ -18,6 +18,9 @@ TEST(PopulationTest, FinishedAboveStoppedAboveUnevaluated) {
   add(-5, true, true);     // 4: stopped
   EXPECT_EQ(rank_population(pop), (std::vector<int>{3, 0, 1, 4, 2}));
   EXPECT_TRUE(ranks_above(pop[0], pop[1]));
+  // stopped_last = false: stopped and finished evaluations rank by their returns alike.
+  EXPECT_EQ(rank_population(pop, false), (std::vector<int>{1, 4, 3, 0, 2}));
+  EXPECT_FALSE(ranks_above(pop[0], pop[1], false));
 }
 
 }  // namespace
