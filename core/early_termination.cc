@@ -1,5 +1,9 @@
 #include "core/early_termination.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "core/mlp_policy.h"
 
 namespace aerl {
@@ -27,6 +31,12 @@ Evaluation evaluate_with_early_termination(Env& env, std::uint64_t seed, const A
   for (;;) {
     // Lines 4–7: act, step, accumulate, stage the transition.
     actor(obs, action);
+    if (!std::all_of(action.begin(), action.end(), [](float a) { return std::isfinite(a); })) {
+      // A diverged actor (e.g. mutated with a huge σ): no step, the worst fitness, nothing kept.
+      result.unstable = true;
+      result.fitness = -std::numeric_limits<double>::infinity();
+      return result;
+    }
     env_action = action;
     scale_to_box(spec.action_space, env_action);
     const StepResult r = env.step(env_action, next);

@@ -41,7 +41,7 @@ struct Evaluation {
   double fitness = 0.0;  ///< Return over the steps taken (partial when stopped).
   long steps = 0;        ///< Environment steps taken.
   bool stopped = false;  ///< Ended by early termination; its transitions were discarded.
-  bool unstable = false; ///< Ended by a non-finite simulation state.
+  bool unstable = false; ///< Ended by a non-finite simulation state or action.
 };
 
 /// Writes an action in normalised units ([-1, 1] per element) for an observation.
@@ -52,7 +52,9 @@ using Actor = std::function<void(std::span<const float> observation, std::span<f
 /// t > m, the episode stops as soon as the cumulative reward is below avg_t; a stopped episode's
 /// transitions are discarded, a finished one's are appended to `replay` (R). `avg` is updated
 /// after every step that did not stop the episode (line 13 follows the break of line 10). A
-/// transition with a non-finite next state is not staged, and its episode counts as finished.
+/// transition with a non-finite next state is not staged, and its episode counts as finished. An
+/// actor that writes a non-finite action ends the evaluation before that step, unstable, with
+/// fitness −∞ and nothing appended to R (the env refuses such actions).
 Evaluation evaluate_with_early_termination(Env& env, std::uint64_t seed, const Actor& actor,
                                            const EarlyTerminationRule& rule, StepAverage& avg,
                                            ReplayBuffer& staging, ReplayBuffer& replay);

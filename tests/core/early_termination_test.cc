@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <vector>
 
 namespace aerl {
@@ -58,6 +60,17 @@ TEST_F(EarlyTerminationTest, FirstEpisodeRunsToTheEndAndSetsTheAverage) {
     EXPECT_EQ(avg_.count(t), 1);
   }
   EXPECT_FALSE(avg_.has(6));
+}
+
+TEST_F(EarlyTerminationTest, ADivergedActorEndsUnstableWithTheWorstFitnessAndNothingKept) {
+  actor_ = [](auto, auto a) { a[0] = std::numeric_limits<float>::quiet_NaN(); };
+  const Evaluation e = run({1, 1, 1, 1, 1}, {true, 2});
+  EXPECT_TRUE(e.unstable);
+  EXPECT_FALSE(e.stopped);
+  EXPECT_EQ(e.steps, 0);
+  EXPECT_EQ(e.fitness, -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(replay_.size(), 0u);
+  EXPECT_FALSE(avg_.has(1));
 }
 
 TEST_F(EarlyTerminationTest, StopsAtTheFirstStepAfterMBelowTheAverageAndDiscards) {
