@@ -158,7 +158,8 @@ void label_variants(std::vector<RunRecord>& runs) {
       std::string diff;
       for (const std::string& name : differing) {
         const nlohmann::json v = r->config.value(name, nlohmann::json());
-        diff += (diff.empty() ? "" : ", ") + name + "=" + (v.is_number_float() ? format("%g", v.get<double>()) : v.dump());
+        const std::string text = v.is_null() ? "unrecorded" : v.is_number_float() ? format("%g", v.get<double>()) : v.dump();
+        diff += (diff.empty() ? "" : ", ") + name + "=" + text;
       }
       if (!diff.empty()) r->label += " (" + diff + ")";
     }
