@@ -4,7 +4,7 @@
 //
 // It holds for AERL with a fixed σ = 0.5 (the `adaptive_sigma=false` ablation), not with
 // Algorithm 1 from σ0 = 0.1: perturbations of the 64-64 actor reach the goal about once in
-// 60–100 children at σ ≥ 0.55 and never at σ ≤ 0.3, while Algorithm 1 halves σ whenever every
+// 50–100 children at σ ≥ 0.55 and never at σ ≤ 0.3, while Algorithm 1 halves σ whenever every
 // child is poor, as every child is beside elites that do nothing (f_e ≈ 0, any action costs).
 // The README's "Learning results" gives the runs behind this.
 
