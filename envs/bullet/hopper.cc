@@ -1,7 +1,5 @@
 #include "envs/bullet/hopper.h"
 
-#include <cmath>
-
 namespace aerl {
 
 Hopper::Hopper()
@@ -20,8 +18,6 @@ std::shared_ptr<const EnvSpec> Hopper::make_spec() {
   return spec;
 }
 
-double Hopper::alive_bonus(double z, double pitch) const {
-  return z > 0.8 && std::abs(pitch) < 1.0 ? 1.0 : -1.0;
-}
+double Hopper::alive_bonus(double z, double pitch) const { return upright_alive_bonus(z, pitch); }
 
 }  // namespace aerl

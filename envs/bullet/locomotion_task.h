@@ -3,6 +3,7 @@
 /// gym_locomotion_envs.py), written once for every Bullet locomotion robot.
 
 #include <array>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -67,6 +68,10 @@ class LocomotionEnv : public Env {
 
   /// PyBullet's alive_bonus(z, pitch): +1 while alive, -1 otherwise.
   [[nodiscard]] virtual double alive_bonus(double z, double pitch) const = 0;
+  /// The planar walkers' rule (PyBullet's Hopper and Walker2D): alive while z > 0.8 and |pitch| < 1.
+  [[nodiscard]] static double upright_alive_bonus(double z, double pitch) {
+    return z > 0.8 && std::abs(pitch) < 1.0 ? 1.0 : -1.0;
+  }
   /// Whether a negative alive bonus ends the episode (HalfCheetah: never).
   [[nodiscard]] virtual bool terminates_early() const { return true; }
   /// Ground contact flags of the feet as the last observation showed them.

@@ -1,7 +1,5 @@
 #include "envs/bullet/walker2d.h"
 
-#include <cmath>
-
 namespace aerl {
 
 Walker2D::Walker2D()
@@ -23,8 +21,6 @@ std::shared_ptr<const EnvSpec> Walker2D::make_spec() {
   return spec;
 }
 
-double Walker2D::alive_bonus(double z, double pitch) const {
-  return z > 0.8 && std::abs(pitch) < 1.0 ? 1.0 : -1.0;
-}
+double Walker2D::alive_bonus(double z, double pitch) const { return upright_alive_bonus(z, pitch); }
 
 }  // namespace aerl
