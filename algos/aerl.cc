@@ -1,6 +1,5 @@
 #include "algos/aerl.h"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -15,7 +14,7 @@ void AerlConfig::validate() const {
   require_field(sigma_init > 0, "sigma_init", sigma_init, "> 0");
   require_field(sigma_upper_init >= sigma_init, "sigma_upper_init", sigma_upper_init, "≥ sigma_init");
   require_field(sigma_lower_init >= 0 && sigma_lower_init <= sigma_init, "sigma_lower_init", sigma_lower_init, "in [0, sigma_init]");
-  require_field(poor_fraction >= 0, "poor_fraction", poor_fraction, "≥ 0");
+  require_field(poor.fraction >= 0, "poor_fraction", poor.fraction, "≥ 0");
 }
 
 ConfigFields AerlConfig::fields() {
@@ -29,7 +28,8 @@ ConfigFields AerlConfig::fields() {
                  config_field("sigma_init", sigma_init),
                  config_field("sigma_upper_init", sigma_upper_init),
                  config_field("sigma_lower_init", sigma_lower_init),
-                 config_field("poor_fraction", poor_fraction)});
+                 config_field("poor_fraction", poor.fraction),
+                 config_field("stopped_is_poor", poor.stopped_is_poor)});
 }
 
 AerlAlgorithm::AerlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const AerlConfig& config, Rng rng)
@@ -62,14 +62,8 @@ long AerlAlgorithm::run_generation() {
   for (std::size_t i = 0; i < population_.size(); ++i) steps += evaluate_individual(static_cast<int>(i), rule).steps;
 
   // Line 8: increase unless every new individual is poor next to the best elite.
-  double best_elite = -std::numeric_limits<double>::infinity();
-  for (int e : elites_) best_elite = std::max(best_elite, population_[e].fitness);
-  const double poor_below = best_elite - config_.poor_fraction * std::abs(best_elite);
-  increase_ = false;
-  for (std::size_t k = n_elites; k < ranked.size(); ++k) {
-    const Individual& child = population_[ranked[k]];
-    if (!child.stopped && child.fitness >= poor_below) increase_ = true;
-  }
+  const std::span<const int> children(ranked.begin() + n_elites, ranked.end());
+  increase_ = some_child_not_poor(population_, elites_, children, config_.poor);
 
   // Line 9: select the elites by the new fitness (ranking happens where they are used).
   log_generation(strength_, used);

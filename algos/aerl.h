@@ -19,9 +19,11 @@ struct AerlConfig {
   /// Algorithm 2 on the population (off for Hopper, Walker2d, MountainCar, Pendulum in the
   /// paper). Off is the "without early termination" ablation: every experience is stored.
   bool early_termination = true;
-  /// Whether the RL actor's own evaluation (Algorithm 3, line 3) may be stopped too; it feeds
-  /// `avg` either way. Default yes: line 3 calls the same Evaluation as line 7.
-  bool rl_early_termination = true;
+  /// Whether the RL actor's own evaluation (Algorithm 3, line 3) may be stopped too, as line 3
+  /// calls the same Evaluation as line 7 (yes), or always runs to its end and keeps its
+  /// experience (no, the default); it feeds `avg` either way. Yes starves the learner of its
+  /// own experience and leaves crashed landers as LunarLander's elites (see README).
+  bool rl_early_termination = false;
   /// Whether the RL actor's evaluation uses its exploration noise, as ERL's RL rollouts do.
   bool rl_exploration = true;
   /// Algorithm 1 on (false: the "fixed σ" ablation, σ stays sigma_init).
@@ -29,10 +31,8 @@ struct AerlConfig {
   double sigma_init = 0.1;        ///< Initial σ.
   double sigma_upper_init = 1.0;  ///< Initial u.
   double sigma_lower_init = 0.0;  ///< Initial l.
-  /// Sign-safe "half of the elites' fitness": a child is poor when its evaluation stopped or
-  /// its fitness < f_e − poor_fraction·|f_e| for the best elite's f_e; `increase` = some child
-  /// is not poor.
-  double poor_fraction = 0.5;
+  /// Which children are poor (Algorithm 1's `increase` = some child is not poor).
+  PoorRule poor;
 
   /// Throws std::invalid_argument naming the field and value when one is out of range.
   void validate() const;

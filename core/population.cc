@@ -1,6 +1,7 @@
 #include "core/population.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace aerl {
@@ -20,6 +21,17 @@ std::vector<int> rank_population(std::span<const Individual> population, bool st
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return ranks_above(population[a], population[b], stopped_last); });
   return order;
+}
+
+bool some_child_not_poor(std::span<const Individual> population, std::span<const int> elites,
+                         std::span<const int> children, const PoorRule& rule) {
+  double best_elite = -std::numeric_limits<double>::infinity();
+  for (int e : elites) best_elite = std::max(best_elite, population[e].fitness);
+  const double poor_below = best_elite - rule.fraction * std::abs(best_elite);
+  return std::ranges::any_of(children, [&](int c) {
+    const Individual& child = population[c];
+    return (!child.stopped || !rule.stopped_is_poor) && child.fitness >= poor_below;
+  });
 }
 
 }  // namespace aerl

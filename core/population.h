@@ -26,4 +26,19 @@ bool ranks_above(const Individual& a, const Individual& b, bool stopped_last = t
 /// Indices of `population`, best first by ranks_above (ties keep index order).
 std::vector<int> rank_population(std::span<const Individual> population, bool stopped_last = true);
 
+/// When a new individual is "poor" next to the elites (Algorithm 1's input `increase`, set in
+/// Algorithm 3 line 8). The paper's "smaller than half of the elitists' fitness" is made
+/// sign-safe: poor means fitness < f_e − fraction·|f_e| for the best elite's fitness f_e.
+struct PoorRule {
+  double fraction = 0.5;         ///< 0.5: "half of the elitists' fitness".
+  /// Whether a stopped child is poor whatever its partial return (true) or is judged by that
+  /// return, the fitness Algorithm 2 gives it (false).
+  bool stopped_is_poor = false;
+};
+
+/// Algorithm 3, line 8: `increase` is true when some of `children` (indices into `population`)
+/// is not poor next to the best of `elites` by `rule`; false when there are no elites.
+bool some_child_not_poor(std::span<const Individual> population, std::span<const int> elites,
+                         std::span<const int> children, const PoorRule& rule);
+
 }  // namespace aerl

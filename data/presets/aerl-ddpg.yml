@@ -4,12 +4,13 @@
 #   stagnation_k 10 (K); min_steps m = 100 for Ant, LunarLander, BipedalWalker, 200 for Swimmer, 50
 #   otherwise; no early termination for Hopper, Walker2d, MountainCarContinuous and Pendulum.
 #   Population 10 with ERL's elite fractions; sigma starts at 0.1 with u = 1, l = 0 and is first
-#   adapted after the first evaluated generation; a child is "poor" when it was stopped or its
-#   fitness < f_e - 0.5 |f_e| (sign-safe "half of the elites' fitness"); the RL actor's
-#   evaluation uses its exploration noise, feeds avg and may be stopped; one gradient update per
-#   environment step of each iteration; random start steps are not used (learning_starts only);
-#   a stopped evaluation ranks below every finished one (stopped_last; false ranks it by its
-#   partial return -- see README, LunarLander).
+#   adapted after the first evaluated generation; a child is "poor" when its fitness (partial
+#   if stopped: stopped_is_poor false) < f_e - 0.5 |f_e| (sign-safe "half of the elites'
+#   fitness"); the RL actor's evaluation uses its exploration noise, feeds avg and is never
+#   stopped (rl_early_termination false); one gradient update per environment step of each
+#   iteration; random start steps are not used (learning_starts only); a stopped evaluation
+#   ranks below every finished one in selection (stopped_last). README, LunarLander, gives the
+#   runs behind these three choices.
 base: ddpg
 
 defaults:
@@ -19,13 +20,14 @@ defaults:
   stagnation_k: 10
   min_steps: 50
   early_termination: true
-  rl_early_termination: true
+  rl_early_termination: false
   rl_exploration: true
   adaptive_sigma: true
   sigma_init: 0.1
   sigma_upper_init: 1.0
   sigma_lower_init: 0.0
   poor_fraction: 0.5
+  stopped_is_poor: false
 
 envs:
   # Section 4.3: no early termination on these.

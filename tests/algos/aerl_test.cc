@@ -110,6 +110,22 @@ TEST(AerlTest, RlActorIsCopiedInWhenItBeatsThePopulation) {
   EXPECT_EQ(&aerl.evaluation_actor(), &aerl.population()[rank_population(aerl.population()).front()].actor);
 }
 
+TEST(AerlTest, RlActorIsStoppedOnlyWhenConfigured) {
+  // RL fitness 5 then -5: the second episode falls below avg after m = 2 steps. By default the
+  // RL actor's evaluation runs to its end and keeps its experience; rl_early_termination stops it.
+  for (const bool stoppable : {false, true}) {
+    ActionRewardEnv env;
+    AerlConfig c = config(100);
+    c.rl_early_termination = stoppable;
+    AerlAlgorithm aerl(std::make_unique<ScriptedLearner>(std::vector<float>{0.5f, -0.5f}), env, c, Rng(9));
+    aerl.iterate();
+    aerl.iterate();
+    EXPECT_EQ(aerl.evals_stopped(), stoppable ? 1 : 0);
+    EXPECT_EQ(aerl.replay().size(), stoppable ? 10u : 20u);
+    EXPECT_EQ(aerl.rl_steps(), stoppable ? 13 : 20);
+  }
+}
+
 TEST(AerlTest, FixedSigmaAblationNeverAdapts) {
   ActionRewardEnv env;
   AerlConfig c = config(0);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <vector>
 
 namespace aerl {
@@ -21,6 +22,31 @@ TEST(PopulationTest, FinishedAboveStoppedAboveUnevaluated) {
   // stopped_last = false: stopped and finished evaluations rank by their returns alike.
   EXPECT_EQ(rank_population(pop, false), (std::vector<int>{1, 4, 3, 0, 2}));
   EXPECT_FALSE(ranks_above(pop[0], pop[1], false));
+}
+
+TEST(PopulationTest, PoorChildrenSetIncreaseSignSafe) {
+  const MlpSpec spec{{1, 1}};
+  std::vector<Individual> pop;
+  auto add = [&](double f, bool stopped) { pop.push_back({Mlp(spec), f, true, stopped}); };
+  add(-100, false);  // 0: best elite, f_e = -100: poor below -150
+  add(-400, false);  // 1: second elite
+  add(-160, false);  // 2: finished, poor
+  add(-140, true);   // 3: stopped, partial return above the bar
+  add(-150, false);  // 4: finished, exactly at the bar: not poor
+  const std::vector<int> elites{0, 1};
+  const PoorRule rule{.fraction = 0.5, .stopped_is_poor = true};
+  EXPECT_FALSE(some_child_not_poor(pop, elites, std::vector<int>{2, 3}, rule));
+  EXPECT_TRUE(some_child_not_poor(pop, elites, std::vector<int>{2, 4}, rule));
+  EXPECT_TRUE(some_child_not_poor(pop, elites, std::vector<int>{2, 3}, {.fraction = 0.5, .stopped_is_poor = false}));
+  // Positive f_e = 10: the bar is 5, half of it, as the paper states for positive fitness.
+  pop[0].fitness = 10;
+  EXPECT_FALSE(some_child_not_poor(pop, elites, std::vector<int>{2, 3, 4}, {.fraction = 0.5, .stopped_is_poor = false}));
+  pop[4].fitness = 5;
+  EXPECT_TRUE(some_child_not_poor(pop, elites, std::vector<int>{4}, rule));
+  EXPECT_FALSE(some_child_not_poor(pop, elites, std::vector<int>{4}, {.fraction = 0.4, .stopped_is_poor = true}));
+  // A diverged child (fitness −∞) is always poor.
+  pop[4].fitness = -std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(some_child_not_poor(pop, elites, std::vector<int>{4}, {.fraction = 10, .stopped_is_poor = false}));
 }
 
 }  // namespace
