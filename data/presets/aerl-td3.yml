@@ -35,6 +35,12 @@ envs:
     early_termination: false
   MountainCarContinuous-v0:
     early_termination: false
+    # Sparse reward: a child is "not poor" only once it reaches the goal, which perturbations
+    # do only at sigma >= 0.5; with l = 0.5 Algorithm 1 first bisects down toward 0.5 instead
+    # of 0 (README, MountainCar).
+    sigma_init: 1.0
+    sigma_upper_init: 2.0
+    sigma_lower_init: 0.5
   HopperBulletEnv-v0:
     early_termination: false
     elite_fraction: 0.3

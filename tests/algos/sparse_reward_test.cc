@@ -2,10 +2,10 @@
 // about two runs of 300k steps): on MountainCarContinuous-v0, where TD3 with the same seed and
 // budget stays at the do-nothing return near 0, AERL reaches the goal (≥ 90).
 //
-// It holds for AERL with a fixed σ = 0.5 (the `adaptive_sigma=false` ablation), not with
-// Algorithm 1 from σ0 = 0.1: perturbations of the 64-64 actor reach the goal about once in
-// 50–100 children at σ ≥ 0.55 and never at σ ≤ 0.3, while Algorithm 1 halves σ whenever every
-// child is poor, as every child is beside elites that do nothing (f_e ≈ 0, any action costs).
+// AERL is the shipped preset: Algorithm 1 from σ0 = 1, u = 2, l = 0.5 on this env. From the
+// defaults (σ0 = 0.1, u = 1, l = 0) it stays at 0: perturbations of the 64-64 actor reach the
+// goal about once in 50–100 children at σ ≥ 0.55 and never at σ ≤ 0.3, and Algorithm 1 halves σ
+// toward l whenever every child is poor, as every child is beside elites that do nothing.
 // The README's "Learning results" gives the runs behind this.
 
 #include <gtest/gtest.h>
@@ -25,10 +25,8 @@ TEST(SparseRewardTest, Td3StaysNearZeroOnMountainCar) {
   EXPECT_LT(std::abs(train<Td3Config, Td3>("td3", "MountainCarContinuous-v0", kBudget)), 1.0);
 }
 
-TEST(SparseRewardTest, AerlWithAFixedLargeSigmaReachesTheGoalOnMountainCar) {
-  EXPECT_GE((train<Td3Config, Td3, AerlConfig>("aerl-td3", "MountainCarContinuous-v0", kBudget,
-                                                {"adaptive_sigma=false", "sigma_init=0.5"})),
-            90.0);
+TEST(SparseRewardTest, AerlReachesTheGoalOnMountainCar) {
+  EXPECT_GE((train<Td3Config, Td3, AerlConfig>("aerl-td3", "MountainCarContinuous-v0", kBudget)), 90.0);
 }
 
 }  // namespace
