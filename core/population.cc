@@ -30,7 +30,7 @@ bool some_child_not_poor(std::span<const Individual> population, std::span<const
   const double poor_below = best_elite - rule.fraction * std::abs(best_elite);
   return std::ranges::any_of(children, [&](int c) {
     const Individual& child = population[c];
-    return (!child.stopped || !rule.stopped_is_poor) && child.fitness >= poor_below;
+    return std::isfinite(child.fitness) && (!child.stopped || !rule.stopped_is_poor) && child.fitness >= poor_below;
   });
 }
 

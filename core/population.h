@@ -37,7 +37,8 @@ struct PoorRule {
 };
 
 /// Algorithm 3, line 8: `increase` is true when some of `children` (indices into `population`)
-/// is not poor next to the best of `elites` by `rule`; false when there are no elites.
+/// is not poor next to the best of `elites` (not empty) by `rule`; a child whose fitness is not
+/// finite (a diverged actor's −∞) is always poor.
 bool some_child_not_poor(std::span<const Individual> population, std::span<const int> elites,
                          std::span<const int> children, const PoorRule& rule);
 

@@ -44,8 +44,8 @@ TEST(PopulationTest, PoorChildrenSetIncreaseSignSafe) {
   pop[4].fitness = 5;
   EXPECT_TRUE(some_child_not_poor(pop, elites, std::vector<int>{4}, rule));
   EXPECT_FALSE(some_child_not_poor(pop, elites, std::vector<int>{4}, {.fraction = 0.4, .stopped_is_poor = true}));
-  // A diverged child (fitness −∞) is always poor.
-  pop[4].fitness = -std::numeric_limits<double>::infinity();
+  // A diverged child (fitness −∞) is always poor, even beside a diverged elite.
+  pop[4].fitness = pop[0].fitness = pop[1].fitness = -std::numeric_limits<double>::infinity();
   EXPECT_FALSE(some_child_not_poor(pop, elites, std::vector<int>{4}, {.fraction = 10, .stopped_is_poor = false}));
 }
 
