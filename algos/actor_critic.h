@@ -105,7 +105,7 @@ class ActorCritic {
 
   Matrix critic_input_, critic_grad_input_, action_grad_;
   Eigen::RowVectorXf y_, dq_;
-  std::vector<float> grads_;
+  AlignedVector<float> grads_;
 };
 
 }  // namespace aerl

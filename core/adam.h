@@ -5,6 +5,8 @@
 #include <span>
 #include <vector>
 
+#include "core/aligned_vector.h"
+
 namespace aerl {
 
 /// Adam's hyperparameters (PyTorch's defaults).
@@ -35,7 +37,7 @@ class Adam {
 
  private:
   AdamConfig config_;
-  std::vector<float> m_, v_;
+  AlignedVector<float> m_, v_;
   long t_ = 0;
 };
 

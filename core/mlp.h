@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/aligned_vector.h"
 #include "core/rng.h"
 
 namespace aerl {
@@ -113,14 +114,14 @@ class Mlp {
   [[nodiscard]] bool normed(int l) const { return spec_.layer_norm && l + 1 < layer_count(); }
 
   MlpSpec spec_;
-  std::vector<float> params_;
+  AlignedVector<float> params_;
   std::vector<Offsets> offsets_;
   // Workspace per layer, capacity `capacity_` columns: pre-activations and activations, layer
   // norm's normalised values and per-column inverse std, and the backward pass's deltas.
   int capacity_ = 0;
   int batch_ = 0;
-  std::vector<std::vector<float>> act_, normalized_, inv_std_, delta_;
-  std::vector<float> input_copy_;
+  std::vector<AlignedVector<float>> act_, normalized_, inv_std_, delta_;
+  AlignedVector<float> input_copy_;
 };
 
 /// target ← τ·source + (1 − τ)·target over the whole buffer (Polyak averaging).

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <new>
 #include <vector>
@@ -110,6 +111,16 @@ TEST(MlpTest, ParameterLayoutAndCount) {
   EXPECT_EQ(view.bias.data(), normed.parameters().data() + 12);
   EXPECT_EQ(view.gain.size(), 4);
   EXPECT_EQ(normed.layer(1).gain.size(), 0) << "no layer norm on the output layer";
+}
+
+TEST(MlpTest, ParametersStartOnEigensPacketAlignment) {
+  // Whatever the heap did before, so that vectorised sums run in the same order in every run.
+  std::vector<std::vector<char>> clutter;
+  for (std::size_t n = 1; n < 200; n += 7) {
+    clutter.emplace_back(n);
+    const Mlp mlp(MlpSpec{{3, 5, 2}});
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(mlp.parameters().data()) % EIGEN_MAX_ALIGN_BYTES, 0u) << n;
+  }
 }
 
 TEST(MlpTest, ForwardComputesTheAffineMapsAndActivations) {
