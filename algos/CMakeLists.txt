@@ -9,6 +9,5 @@ add_library(aerl_algos
   off_policy.cc
   presets.cc
   td3.cc
-  trainer.cc
 )
 target_link_libraries(aerl_algos PUBLIC aerl_core yaml-cpp nlohmann_json::nlohmann_json)

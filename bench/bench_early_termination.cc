@@ -14,10 +14,11 @@
 #include "algos/aerl.h"
 #include "algos/presets.h"
 #include "algos/td3.h"
-#include "algos/trainer.h"
+#include "run/trainer.h"
 #include "bench/ratio_reporter.h"
 #include "core/adaptive_mutation.h"
 #include "core/checkpoint.h"
+#include "core/data_dir.h"
 #include "core/early_termination.h"
 #include "envs/registry.h"
 
@@ -73,7 +74,7 @@ void generation(benchmark::State& state, const Task* task, bool early_terminatio
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  const fs::path data = std::getenv("AERL_DATA_DIR") != nullptr ? std::getenv("AERL_DATA_DIR") : AERL_DEFAULT_DATA_DIR;
+  const fs::path data = aerl::data_dir();
   static std::vector<Task> tasks;
   for (const aerl::EnvEntry& entry : aerl::env_entries()) {
     const fs::path policy = data / "policies" / (entry.id + ".ckpt");

@@ -4,6 +4,7 @@ add_library(aerl_core
   adaptive_mutation.cc
   atomic_file.cc
   checkpoint.cc
+  data_dir.cc
   early_termination.cc
   env.cc
   mlp.cc
@@ -15,6 +16,9 @@ add_library(aerl_core
   rollout.cc
   run_log.cc
   spaces.cc
+  stats.cc
 )
 target_include_directories(aerl_core PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(aerl_core PUBLIC Eigen3::Eigen)
+# The source tree's data/, where data_dir() looks unless AERL_DATA_DIR says otherwise.
+target_compile_definitions(aerl_core PRIVATE AERL_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -26,11 +26,4 @@ void MlpPolicy::act(std::span<const float> observation, std::span<float> action)
   scale_to_box(space_, action);
 }
 
-void scale_to_box(const Box& box, std::span<float> y) {
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    const float half = 0.5f * (box.high[i] - box.low[i]);
-    y[i] = box.low[i] + half + half * y[i];
-  }
-}
-
 }  // namespace aerl

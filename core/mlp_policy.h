@@ -23,7 +23,4 @@ class MlpPolicy final : public Policy {
   Box space_;
 };
 
-/// Maps y ∈ [-1, 1] onto [low, high] element-wise, in place.
-void scale_to_box(const Box& box, std::span<float> y);
-
 }  // namespace aerl

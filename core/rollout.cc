@@ -31,18 +31,7 @@ Episode run_episode(Env& env, Policy& policy, std::uint64_t seed, const StepObse
   }
 }
 
-ReturnStats mean_std(std::span<const double> values) {
-  ReturnStats stats;
-  if (values.empty()) return stats;
-  for (double v : values) stats.mean += v;
-  stats.mean /= static_cast<double>(values.size());
-  double sq = 0.0;
-  for (double v : values) sq += (v - stats.mean) * (v - stats.mean);
-  stats.std = std::sqrt(sq / static_cast<double>(values.size()));
-  return stats;
-}
-
-ReturnStats return_stats(std::span<const Episode> episodes) {
+MeanStd return_stats(std::span<const Episode> episodes) {
   std::vector<double> returns;
   for (const Episode& e : episodes) returns.push_back(e.total_reward);
   return mean_std(returns);

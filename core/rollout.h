@@ -8,6 +8,7 @@
 
 #include "core/env.h"
 #include "core/policy.h"
+#include "core/stats.h"
 
 namespace aerl {
 
@@ -29,16 +30,7 @@ using StepObserver = std::function<void(int t, std::span<const float> observatio
 Episode run_episode(Env& env, Policy& policy, std::uint64_t seed,
                     const StepObserver& observer = nullptr);
 
-/// Mean and population standard deviation (ddof 0, as NumPy's default) of the returns.
-struct ReturnStats {
-  double mean = 0.0;  ///< Mean return.
-  double std = 0.0;   ///< Standard deviation of the returns.
-};
-
-/// Mean and population standard deviation of `values` (zeros for none).
-ReturnStats mean_std(std::span<const double> values);
-
 /// Statistics of the returns of `episodes` (zeros for none).
-ReturnStats return_stats(std::span<const Episode> episodes);
+MeanStd return_stats(std::span<const Episode> episodes);
 
 }  // namespace aerl

@@ -23,4 +23,7 @@ struct Box {
   [[nodiscard]] std::string describe() const;
 };
 
+/// Maps y ∈ [-1, 1] onto [low, high] element-wise, in place (a normalised action onto its box).
+void scale_to_box(const Box& box, std::span<float> y);
+
 }  // namespace aerl

@@ -32,11 +32,12 @@ aerl_add_test(envs_test
           envs/registry_test.cc
   LIBS aerl_envs)
 aerl_add_test(algos_test
-  SOURCES algos/actor_critic_test.cc algos/aerl_test.cc algos/presets_test.cc algos/trainer_test.cc
+  SOURCES algos/actor_critic_test.cc algos/aerl_test.cc algos/presets_test.cc
   LIBS aerl_algos aerl_envs)
+aerl_add_test(run_test SOURCES run/trainer_test.cc LIBS aerl_run)
 aerl_add_test(learning_test SOURCES algos/learning_test.cc LIBS aerl_algos aerl_envs LABELS learning)
 aerl_add_test(sparse_reward_test SOURCES algos/sparse_reward_test.cc LIBS aerl_algos aerl_envs LABELS learning slow)
-aerl_add_test(cli_test SOURCES bench/cli_test.cc LIBS nlohmann_json::nlohmann_json)
+aerl_add_test(cli_test SOURCES cli/cli_test.cc LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>")
 add_dependencies(cli_test aerl)
 aerl_add_test(box2d_test

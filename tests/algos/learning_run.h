@@ -15,7 +15,7 @@
 #include "algos/off_policy.h"
 #include "algos/presets.h"
 #include "algos/td3.h"
-#include "algos/trainer.h"
+#include "run/trainer.h"
 #include "envs/registry.h"
 
 namespace aerl::learning {

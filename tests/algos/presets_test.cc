@@ -13,7 +13,7 @@
 #include "algos/ddpg.h"
 #include "algos/erl.h"
 #include "algos/td3.h"
-#include "algos/trainer.h"
+#include "run/trainer.h"
 #include "envs/registry.h"
 
 namespace aerl {

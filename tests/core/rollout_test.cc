@@ -68,7 +68,7 @@ TEST(RolloutTest, ReturnStatsUsePopulationStd) {
   std::vector<Episode> episodes(2);
   episodes[0].total_reward = 1.0;
   episodes[1].total_reward = 3.0;
-  const ReturnStats s = return_stats(episodes);
+  const MeanStd s = return_stats(episodes);
   EXPECT_DOUBLE_EQ(s.mean, 2.0);
   EXPECT_DOUBLE_EQ(s.std, 1.0);
   EXPECT_DOUBLE_EQ(return_stats({}).mean, 0.0);

@@ -18,10 +18,11 @@
 #include "algos/off_policy.h"
 #include "algos/presets.h"
 #include "algos/td3.h"
-#include "algos/trainer.h"
-#include "bench/build_info.h"
-#include "bench/training.h"
-#include "bench/stop_signal.h"
+#include "run/trainer.h"
+#include "run/build_info.h"
+#include "run/training.h"
+#include "cli/stop_signal.h"
+#include "core/data_dir.h"
 #include "core/run_log.h"
 #include "envs/registry.h"
 
@@ -130,7 +131,7 @@ void print_summary(const TrainOptions& o, const TrainSummary& s) {
 
 std::string default_presets_dir() {
   const char* env = std::getenv("AERL_DATA_DIR");
-  return std::string(env != nullptr ? env : AERL_DEFAULT_DATA_DIR) + "/presets";
+  return data_path("presets").string();
 }
 
 double saved_fraction(const TrainSummary& s) {

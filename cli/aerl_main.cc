@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "bench/commands.h"
+#include "cli/commands.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"aerl: adaptive evolutionary reinforcement learning with early termination.\n"

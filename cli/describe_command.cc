@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "bench/commands.h"
-#include "bench/spec_json.h"
+#include "cli/commands.h"
+#include "cli/spec_json.h"
 #include "envs/bullet/locomotion_task.h"
 #include "envs/bullet/swimmer.h"
 #include "envs/registry.h"

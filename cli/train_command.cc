@@ -3,8 +3,8 @@
 #include <memory>
 #include <string>
 
-#include "bench/commands.h"
-#include "bench/training.h"
+#include "cli/commands.h"
+#include "run/training.h"
 
 namespace aerl::cli {
 

@@ -5,8 +5,8 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 
-#include "bench/commands.h"
-#include "bench/spec_json.h"
+#include "cli/commands.h"
+#include "cli/spec_json.h"
 #include "envs/registry.h"
 
 namespace aerl::cli {

@@ -1,4 +1,4 @@
-#include "bench/stop_signal.h"
+#include "cli/stop_signal.h"
 
 #include <csignal>
 

@@ -1,4 +1,4 @@
-#include "bench/spec_json.h"
+#include "cli/spec_json.h"
 
 namespace aerl::cli {
 

@@ -1,4 +1,4 @@
-#include "algos/trainer.h"
+#include "run/trainer.h"
 
 #include <chrono>
 #include <cstdio>
@@ -50,7 +50,7 @@ TrainResult Trainer::run(const std::atomic<bool>& stop, bool show_progress) {
                      spec.action_space);
     std::vector<Episode> episodes;
     for (int k = 0; k < config_.eval_episodes; ++k) episodes.push_back(run_episode(eval_env_, policy, eval_seeds.next_u64()));
-    const ReturnStats stats = return_stats(episodes);
+    const MeanStd stats = return_stats(episodes);
     result.final_eval_mean = stats.mean;
     result.final_eval_std = stats.std;
     const double wall = elapsed();

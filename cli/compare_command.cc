@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "bench/commands.h"
-#include "bench/training.h"
+#include "cli/commands.h"
+#include "run/training.h"
 
 namespace aerl::cli {
 namespace {

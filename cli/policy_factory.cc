@@ -1,4 +1,4 @@
-#include "bench/policy_factory.h"
+#include "cli/policy_factory.h"
 
 #include <filesystem>
 #include <stdexcept>

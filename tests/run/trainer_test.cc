@@ -1,7 +1,7 @@
 // The training loop: budget, evaluation rows, checkpoints, complete files on a stop request,
 // and what reaches the replay buffer at truncation versus termination.
 
-#include "algos/trainer.h"
+#include "run/trainer.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "bench/trace_csv.h"
+#include "cli/trace_csv.h"
 
 #include <limits>
 #include <stdexcept>

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "bench/commands.h"
-#include "bench/policy_factory.h"
-#include "bench/trace_csv.h"
+#include "cli/commands.h"
+#include "cli/policy_factory.h"
+#include "cli/trace_csv.h"
 #include "core/rollout.h"
 #include "envs/registry.h"
 
@@ -33,7 +33,7 @@ std::string ending(const Episode& e) {
 }
 
 void print_text(const RolloutOptions& options, const std::vector<Episode>& episodes) {
-  const ReturnStats stats = return_stats(episodes);
+  const MeanStd stats = return_stats(episodes);
   std::cout << options.env << ": " << episodes.size() << " episode(s) of policy '"
             << options.policy << "'\n";
   std::cout << std::right << std::setw(8) << "episode" << std::setw(22) << "seed" << std::setw(14)
@@ -49,7 +49,7 @@ void print_text(const RolloutOptions& options, const std::vector<Episode>& episo
 }
 
 void print_json(const RolloutOptions& options, const std::vector<Episode>& episodes) {
-  const ReturnStats stats = return_stats(episodes);
+  const MeanStd stats = return_stats(episodes);
   nlohmann::ordered_json j;
   j["env"] = options.env;
   j["episodes"] = nlohmann::ordered_json::array();

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "algos/trainer.h"
+#include "run/trainer.h"
 
 namespace aerl::cli {
 

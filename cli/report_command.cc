@@ -17,7 +17,7 @@
 #include <tuple>
 #include <vector>
 
-#include "bench/commands.h"
+#include "cli/commands.h"
 #include "core/rollout.h"
 #include "core/run_log.h"
 
@@ -192,7 +192,7 @@ void print_report(std::vector<RunRecord> runs) {
                         s.min, s.max, s.generations, s.increases);
       }
     }
-    const ReturnStats f = mean_std(finals);
+    const MeanStd f = mean_std(finals);
     const std::string saved_text =
         members.front()->evolutionary ? format("%.1f%%", pop + saved > 0 ? 100.0 * saved / (pop + saved) : 0.0) : "–";
     std::printf("| %s | %s | %s | %s | %.1f ± %.1f | %.1f | %.0f | %s | %s |\n", std::get<0>(key).c_str(),
