@@ -2,6 +2,7 @@
 add_library(aerl_algos
   actor_critic.cc
   aerl.cc
+  algorithm.cc
   config_fields.cc
   ddpg.cc
   erl.cc

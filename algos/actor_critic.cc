@@ -52,22 +52,21 @@ ConfigFields ActorCriticConfig::fields() {
 }
 
 ActorCritic::ActorCritic(int obs_dim, int act_dim, const ActorCriticConfig& config, int critic_count, Rng rng)
-    : config_(config),
-      obs_dim_(obs_dim),
+    : obs_dim_(obs_dim),
       act_dim_(act_dim),
       rng_(rng),
       actor_(spec_of(obs_dim, config.actor_hidden, act_dim, config.actor_activation, OutputActivation::tanh,
                      config.actor_layer_norm)),
       target_actor_(actor_.spec()),
       actor_opt_(actor_.parameter_count(), AdamConfig{.learning_rate = config.actor_lr}) {
-  config_.validate();
-  actor_.init(rng_, config_.final_layer_scale);
+  config.validate();
+  actor_.init(rng_, config.final_layer_scale);
   hard_copy(target_actor_, actor_);
   const MlpSpec critic_spec = spec_of(obs_dim + act_dim, config.critic_hidden, 1, config.critic_activation,
                                       OutputActivation::linear, config.critic_layer_norm);
   for (int i = 0; i < critic_count; ++i) {
     critics_.emplace_back(critic_spec);
-    critics_.back().init(rng_, config_.final_layer_scale);
+    critics_.back().init(rng_, config.final_layer_scale);
     target_critics_.push_back(critics_.back());
     critic_opts_.emplace_back(critics_.back().parameter_count(),
                               AdamConfig{.learning_rate = config.critic_lr, .max_grad_norm = config.critic_max_grad_norm});
@@ -76,6 +75,14 @@ ActorCritic::ActorCritic(int obs_dim, int act_dim, const ActorCriticConfig& conf
 }
 
 void ActorCritic::act(std::span<const float> obs, std::span<float> action) { actor_.forward(obs, action); }
+
+void ActorCritic::update(const ReplayBuffer& buffer) {
+  const int n = base_config().batch_size;
+  buffer.sample(n, rng_, batch_);
+  ++updates_;
+  next_action_ = target_actor_.forward(ConstMatrixMap(batch_.next_obs.data(), obs_dim_, n));
+  improve(batch_, next_action_);
+}
 
 const Matrix& ActorCritic::critic_input(const Matrix& obs, const Matrix& action) {
   critic_input_.resize(obs_dim_ + act_dim_, obs.cols());
@@ -88,12 +95,8 @@ const Eigen::RowVectorXf& ActorCritic::targets(const TransitionBatch& batch, con
   const Matrix& input = critic_input(batch.next_obs, next_action);
   const ConstMatrixMap in(input.data(), input.rows(), input.cols());
   y_ = target_critics_[0].forward(in);
-  last_flops_ += target_critics_[0].forward_flops(static_cast<int>(input.cols()));
-  for (std::size_t i = 1; i < target_critics_.size(); ++i) {
-    y_ = y_.cwiseMin(target_critics_[i].forward(in));
-    last_flops_ += target_critics_[i].forward_flops(static_cast<int>(input.cols()));
-  }
-  y_ = batch.reward + config_.gamma * batch.not_done.cwiseProduct(y_);
+  for (std::size_t i = 1; i < target_critics_.size(); ++i) y_ = y_.cwiseMin(target_critics_[i].forward(in));
+  y_ = batch.reward + base_config().gamma * batch.not_done.cwiseProduct(y_);
   return y_;
 }
 
@@ -107,7 +110,6 @@ void ActorCritic::critic_step(int i, const TransitionBatch& batch, const Eigen::
   std::span<float> grads(grads_.data(), critic.parameter_count());
   critic.backward(ConstMatrixMap(dq_.data(), 1, n), grads);
   critic_opts_[i].step(critic.parameters(), grads);
-  last_flops_ += critic.forward_flops(n) + critic.backward_flops(n, false);
 }
 
 void ActorCritic::actor_step(const TransitionBatch& batch) {
@@ -125,22 +127,12 @@ void ActorCritic::actor_step(const TransitionBatch& batch) {
   std::span<float> grads(grads_.data(), actor_.parameter_count());
   actor_.backward(ConstMatrixMap(action_grad_.data(), act_dim_, n), grads);
   actor_opt_.step(actor_.parameters(), grads);
-  last_flops_ += actor_.forward_flops(n) + critic.forward_flops(n) + critic.backward_flops(n, true) +
-                 actor_.backward_flops(n, false);
 }
 
 void ActorCritic::soft_update_targets() {
-  soft_update(target_actor_, actor_, config_.tau);
-  for (std::size_t i = 0; i < critics_.size(); ++i) soft_update(target_critics_[i], critics_[i], config_.tau);
-}
-
-double ActorCritic::td_error(const TransitionBatch& batch, int i) {
-  const int n = static_cast<int>(batch.obs.cols());
-  next_action_ = target_actor_.forward(ConstMatrixMap(batch.next_obs.data(), obs_dim_, n));
-  const Eigen::RowVectorXf y = targets(batch, next_action_);
-  const Matrix& input = critic_input(batch.obs, batch.action);
-  const Eigen::RowVectorXf q = critics_[i].forward(ConstMatrixMap(input.data(), input.rows(), n));
-  return (q - y).squaredNorm() / n;
+  const float tau = base_config().tau;
+  soft_update(target_actor_, actor_, tau);
+  for (std::size_t i = 0; i < critics_.size(); ++i) soft_update(target_critics_[i], critics_[i], tau);
 }
 
 }  // namespace aerl

@@ -40,6 +40,9 @@ struct ActorCriticConfig {
 };
 
 /// Actor, critics, their targets and optimisers, and the update steps DDPG and TD3 share.
+///
+/// update() is written once here: it samples a minibatch, counts the update and computes the
+/// target actor's next actions, then hands both to the learner's improve().
 class ActorCritic {
  public:
   virtual ~ActorCritic() = default;
@@ -51,7 +54,7 @@ class ActorCritic {
   /// Called at the start of every training episode (resets temporally correlated noise).
   virtual void start_episode() {}
   /// One gradient step on a minibatch sampled from `buffer`.
-  virtual void update(const ReplayBuffer& buffer) = 0;
+  void update(const ReplayBuffer& buffer);
 
   /// The actor network.
   [[nodiscard]] Mlp& actor() { return actor_; }
@@ -59,24 +62,24 @@ class ActorCritic {
   [[nodiscard]] const Mlp& actor() const { return actor_; }
   /// Critic `i` (0 or, for TD3, 1).
   [[nodiscard]] const Mlp& critic(int i) const { return critics_[i]; }
+  /// The number of critics (1 for DDPG, 2 for TD3).
+  [[nodiscard]] int critic_count() const { return static_cast<int>(critics_.size()); }
   /// Target critic `i`.
   [[nodiscard]] const Mlp& target_critic(int i) const { return target_critics_[i]; }
   /// The target actor.
   [[nodiscard]] const Mlp& target_actor() const { return target_actor_; }
   /// Gradient updates made.
   [[nodiscard]] long updates() const { return updates_; }
-  /// The shared configuration.
-  [[nodiscard]] const ActorCriticConfig& base_config() const { return config_; }
-  /// Floating-point operations of the matrix products of the last update() (for benchmarks).
-  [[nodiscard]] double last_update_flops() const { return last_flops_; }
-
-  /// Mean squared TD error of critic `i` on `batch` against the current targets (for tests).
-  double td_error(const TransitionBatch& batch, int i);
+  /// The shared configuration (held by the learner's own config).
+  [[nodiscard]] virtual const ActorCriticConfig& base_config() const = 0;
 
  protected:
   /// Builds actor and `critic_count` critics with their targets, initialised from `rng`.
   ActorCritic(int obs_dim, int act_dim, const ActorCriticConfig& config, int critic_count, Rng rng);
 
+  /// The learner's own part of update(): `batch` was just sampled and counted (updates() is
+  /// already this update's number), `next_action` holds π'(s') and may be changed in place.
+  virtual void improve(const TransitionBatch& batch, Matrix& next_action) = 0;
   /// Target values y = r + γ·not_done·min_i Q'_i(s', a') for the next actions `next_action`.
   const Eigen::RowVectorXf& targets(const TransitionBatch& batch, const Matrix& next_action);
   /// One Adam step of critic `i` on the MSE between Q_i(s, a) and `y`.
@@ -85,10 +88,13 @@ class ActorCritic {
   void actor_step(const TransitionBatch& batch);
   /// Polyak-averages every target network towards its network.
   void soft_update_targets();
-  /// Samples `out` from `buffer` with the learner's generator.
-  void sample(const ReplayBuffer& buffer, TransitionBatch& out) { buffer.sample(config_.batch_size, rng_, out); }
+  /// The learner's generator (minibatches, exploration and smoothing noise).
+  [[nodiscard]] Rng& rng() { return rng_; }
 
-  ActorCriticConfig config_;
+ private:
+  // Stacks [s; a] into critic_input_.
+  const Matrix& critic_input(const Matrix& obs, const Matrix& action);
+
   int obs_dim_, act_dim_;
   Rng rng_;
   Mlp actor_, target_actor_;
@@ -96,13 +102,8 @@ class ActorCritic {
   Adam actor_opt_;
   std::vector<Adam> critic_opts_;
   long updates_ = 0;
-  double last_flops_ = 0.0;
-  Matrix next_action_;  ///< Workspace for the target actor's next actions.
-
- private:
-  // Stacks [s; a] into critic_input_.
-  const Matrix& critic_input(const Matrix& obs, const Matrix& action);
-
+  TransitionBatch batch_;
+  Matrix next_action_;
   Matrix critic_input_, critic_grad_input_, action_grad_;
   Eigen::RowVectorXf y_, dq_;
   AlignedVector<float> grads_;

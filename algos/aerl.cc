@@ -42,32 +42,32 @@ AerlAlgorithm::AerlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, con
 long AerlAlgorithm::run_generation() {
   // Line 5: Algorithm 1 — adapt σ from the last generation's `increase`, then mutate.
   std::optional<bool> used;
-  if (config_.adaptive_sigma && generations_ > 0) {
+  if (config_.adaptive_sigma && generations() > 0) {
     update_strength(strength_, increase_);
     used = increase_;
   }
-  const std::vector<int> ranked = rank_population(population_, config_.population.stopped_last);
+  std::vector<Individual>& population = individuals();
+  const std::vector<int> ranked = rank_population(population, config_.population.stopped_last);
   const int n_elites = config_.population.elites();
   elites_.assign(ranked.begin(), ranked.begin() + n_elites);
   for (std::size_t k = n_elites; k < ranked.size(); ++k) {
-    const Individual& elite = population_[elites_[(k - n_elites) % n_elites]];
-    Individual& child = population_[ranked[k]];
-    mutate_gaussian(elite.actor.parameters(), child.actor.parameters(), strength_.sigma, rng_);
+    const Individual& elite = population[elites_[(k - n_elites) % n_elites]];
+    Individual& child = population[ranked[k]];
+    mutate_gaussian(elite.actor.parameters(), child.actor.parameters(), strength_.sigma, rng());
     child.evaluated = false;
   }
 
   // Lines 6–7: evaluate every individual with Algorithm 2.
   const EarlyTerminationRule rule{config_.early_termination, config_.min_steps};
   long steps = 0;
-  for (std::size_t i = 0; i < population_.size(); ++i) steps += evaluate_individual(static_cast<int>(i), rule).steps;
+  for (std::size_t i = 0; i < population.size(); ++i) steps += evaluate_individual(static_cast<int>(i), rule).steps;
 
   // Line 8: increase unless every new individual is poor next to the best elite.
   const std::span<const int> children(ranked.begin() + n_elites, ranked.end());
-  increase_ = some_child_not_poor(population_, elites_, children, config_.poor);
+  increase_ = some_child_not_poor(population, elites_, children, config_.poor);
 
   // Line 9: select the elites by the new fitness (ranking happens where they are used).
-  log_generation(strength_, used);
-  ++generations_;
+  end_generation(strength_, used);
   return steps;
 }
 
@@ -88,8 +88,8 @@ long AerlAlgorithm::iterate() {
   if (stagnant_ >= config_.stagnation_k) steps += run_generation();
 
   // Lines 10–11: the RL actor replaces the worst individual when it beats the best one.
-  const std::vector<int> ranked = rank_population(population_, config_.population.stopped_last);
-  const Individual& best = population_[ranked.front()];
+  const std::vector<int> ranked = rank_population(population(), config_.population.stopped_last);
+  const Individual& best = population()[ranked.front()];
   const bool beats = !best.evaluated || (best.stopped && config_.population.stopped_last) || rl.fitness > best.fitness;
   if (finished && beats) copy_rl_into(ranked.back(), rl.fitness);
 

@@ -58,10 +58,9 @@ class AerlAlgorithm final : public EvolutionaryAlgorithm {
 
   /// σ, u and l now.
   [[nodiscard]] const MutationStrength& mutation_strength() const { return strength_; }
-  /// The RL actor's evaluations in a row without progress.
-  [[nodiscard]] int stagnant_evaluations() const { return stagnant_; }
 
  private:
+  [[nodiscard]] const PopulationConfig& population_config() const override { return config_.population; }
   [[nodiscard]] std::optional<MutationStrength> strength() const override { return strength_; }
   long run_generation();
 

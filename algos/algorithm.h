@@ -1,15 +1,53 @@
 #pragma once
 /// @file What the Trainer drives: any learning algorithm, one unit of work at a time.
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/adaptive_mutation.h"
 #include "core/mlp.h"
 
 namespace aerl {
 
+/// Where an algorithm's environment steps went (Section 4.2: every individual's steps count).
+struct StepAccount {
+  long rl_steps = 0;         ///< Steps of the RL actor (every step for TD3 and DDPG).
+  long pop_steps = 0;        ///< Steps of the population's evaluations.
+  long evals_stopped = 0;    ///< Evaluations stopped early.
+  long steps_discarded = 0;  ///< Steps of stopped evaluations, whose experience was dropped.
+  /// Population steps early termination saved: for each stopped individual, the steps left to
+  /// the time limit (exact for tasks that never terminate, an upper bound otherwise).
+  long pop_steps_saved = 0;
+  long generations = 0;  ///< EA generations run (AERL, ERL).
+
+  /// The progress.csv columns of these fields, in this order.
+  static std::vector<std::string> columns();
+  /// The fields' values, in the order of columns().
+  [[nodiscard]] std::vector<double> values() const;
+  /// Adds `other`'s counts to these (a sum over runs).
+  StepAccount& operator+=(const StepAccount& other);
+  /// The share of what the population's evaluations would have taken that early termination
+  /// saved: pop_steps_saved / (pop_steps + pop_steps_saved), 0 when the population took none.
+  [[nodiscard]] double saved_fraction() const;
+};
+
+/// One EA generation as sigma.csv records it: the σ, u and l it mutated with and the
+/// `increase` that adapted them (none for the first generation, which uses the initial σ).
+struct GenerationRecord {
+  long generation = 0;         ///< Index of the generation, from 0.
+  long steps = 0;              ///< Environment steps taken when it ended, every individual's counted.
+  MutationStrength strength;   ///< σ, u and l of its mutation.
+  std::optional<bool> increase;  ///< Algorithm 1's input that produced `strength`.
+
+  /// The sigma.csv columns.
+  static std::vector<std::string> columns();
+  /// The values in the order of columns() (NaN for no `increase`).
+  [[nodiscard]] std::vector<double> values() const;
+};
+
 /// A training algorithm. The Trainer calls iterate() until the step budget is spent, evaluates
-/// evaluation_actor() every E steps and logs the extra columns.
+/// evaluation_actor() every E steps, logs the extra columns and the generations it reports.
 class Algorithm {
  public:
   virtual ~Algorithm() = default;
@@ -24,6 +62,10 @@ class Algorithm {
   [[nodiscard]] virtual std::vector<std::string> log_columns() const { return {}; }
   /// Their current values, in the same order.
   [[nodiscard]] virtual std::vector<double> log_values() const { return {}; }
+  /// Where the steps went so far.
+  [[nodiscard]] virtual StepAccount step_account() const = 0;
+  /// The generations recorded since the last call, oldest first (AERL's σ path; none otherwise).
+  [[nodiscard]] virtual std::vector<GenerationRecord> take_generations() { return {}; }
 };
 
 }  // namespace aerl

@@ -20,8 +20,8 @@ ConfigFields DdpgConfig::fields() {
 }
 
 Ddpg::Ddpg(int obs_dim, int act_dim, const DdpgConfig& config, Rng rng)
-    : ActorCritic(obs_dim, act_dim, config.base, 1, rng), ddpg_(config), ou_state_(act_dim, 0.0f) {
-  ddpg_.validate();
+    : ActorCritic(obs_dim, act_dim, config.base, 1, rng), config_(config), ou_state_(act_dim, 0.0f) {
+  config_.validate();
 }
 
 void Ddpg::start_episode() { std::fill(ou_state_.begin(), ou_state_.end(), 0.0f); }
@@ -30,21 +30,15 @@ void Ddpg::explore(std::span<const float> obs, std::span<float> action) {
   act(obs, action);
   for (std::size_t i = 0; i < action.size(); ++i) {
     // x ← x + θ(0 − x) + σ·N(0, 1); the action gets scale·x.
-    ou_state_[i] += -ddpg_.ou_theta * ou_state_[i] + ddpg_.ou_sigma * static_cast<float>(rng_.normal());
-    action[i] = std::clamp(action[i] + ddpg_.ou_scale * ou_state_[i], -1.0f, 1.0f);
+    ou_state_[i] += -config_.ou_theta * ou_state_[i] + config_.ou_sigma * static_cast<float>(rng().normal());
+    action[i] = std::clamp(action[i] + config_.ou_scale * ou_state_[i], -1.0f, 1.0f);
   }
 }
 
-void Ddpg::update(const ReplayBuffer& buffer) {
-  last_flops_ = 0.0;
-  sample(buffer, batch_);
-  const int n = config_.batch_size;
-  next_action_ = target_actor_.forward(ConstMatrixMap(batch_.next_obs.data(), obs_dim_, n));
-  last_flops_ += target_actor_.forward_flops(n);
-  critic_step(0, batch_, targets(batch_, next_action_));
-  actor_step(batch_);
+void Ddpg::improve(const TransitionBatch& batch, Matrix& next_action) {
+  critic_step(0, batch, targets(batch, next_action));
+  actor_step(batch);
   soft_update_targets();
-  ++updates_;
 }
 
 }  // namespace aerl

@@ -44,12 +44,13 @@ class Ddpg final : public ActorCritic {
   Ddpg(int obs_dim, int act_dim, const DdpgConfig& config, Rng rng);
   void explore(std::span<const float> obs, std::span<float> action) override;
   void start_episode() override;
-  void update(const ReplayBuffer& buffer) override;
+  [[nodiscard]] const ActorCriticConfig& base_config() const override { return config_.base; }
 
  private:
-  DdpgConfig ddpg_;
+  void improve(const TransitionBatch& batch, Matrix& next_action) override;
+
+  DdpgConfig config_;
   std::vector<float> ou_state_;
-  TransitionBatch batch_;
 };
 
 }  // namespace aerl

@@ -48,7 +48,7 @@ int ErlAlgorithm::tournament(const std::vector<int>& ranked) {
   // The best rank among tournament_size uniform draws (positions in `ranked`, best first).
   std::size_t winner = ranked.size();
   for (int k = 0; k < config_.tournament_size; ++k) {
-    winner = std::min(winner, static_cast<std::size_t>(rng_.uniform() * static_cast<double>(ranked.size())));
+    winner = std::min(winner, static_cast<std::size_t>(rng().uniform() * static_cast<double>(ranked.size())));
   }
   return ranked[winner];
 }
@@ -58,10 +58,10 @@ void ErlAlgorithm::crossover(Mlp& a, Mlp& b) {
   for (int l = 0; l < a.layer_count(); ++l) {
     auto wa = a.layer(l), wb = b.layer(l);
     const auto rows = wa.weight.rows();
-    const auto swaps = static_cast<long>(rng_.uniform() * static_cast<double>(2 * rows));
+    const auto swaps = static_cast<long>(rng().uniform() * static_cast<double>(2 * rows));
     for (long s = 0; s < swaps; ++s) {
-      const auto r = static_cast<Eigen::Index>(rng_.uniform() * static_cast<double>(rows));
-      if (rng_.uniform() < 0.5) {
+      const auto r = static_cast<Eigen::Index>(rng().uniform() * static_cast<double>(rows));
+      if (rng().uniform() < 0.5) {
         wa.weight.row(r) = wb.weight.row(r);
         wa.bias[r] = wb.bias[r];
       } else {
@@ -76,20 +76,20 @@ void ErlAlgorithm::mutate(Mlp& net) {
   // ERL's mutation: weight matrices only, each with probability U(0, 2) (so often surely), a
   // uniform number of entries up to mutation_fraction of it: super, reset or normal perturbation.
   for (int l = 0; l < net.layer_count(); ++l) {
-    const double probability = 2.0 * rng_.uniform();
-    if (rng_.uniform() >= probability) continue;
+    const double probability = 2.0 * rng().uniform();
+    if (rng().uniform() >= probability) continue;
     auto w = net.layer(l).weight.reshaped();
     const auto size = static_cast<double>(w.size());
-    const auto count = static_cast<long>(rng_.uniform() * std::ceil(config_.mutation_fraction * size));
+    const auto count = static_cast<long>(rng().uniform() * std::ceil(config_.mutation_fraction * size));
     for (long k = 0; k < count; ++k) {
-      float& x = w[static_cast<Eigen::Index>(rng_.uniform() * size)];
-      const double roll = rng_.uniform();
+      float& x = w[static_cast<Eigen::Index>(rng().uniform() * size)];
+      const double roll = rng().uniform();
       if (roll < config_.super_mutation_prob) {
-        x += static_cast<float>(config_.super_mutation_strength * std::abs(x) * rng_.normal());
+        x += static_cast<float>(config_.super_mutation_strength * std::abs(x) * rng().normal());
       } else if (roll < config_.super_mutation_prob + config_.reset_prob) {
-        x = static_cast<float>(rng_.normal());
+        x = static_cast<float>(rng().normal());
       } else {
-        x += static_cast<float>(config_.mutation_strength * std::abs(x) * rng_.normal());
+        x += static_cast<float>(config_.mutation_strength * std::abs(x) * rng().normal());
       }
       x = std::clamp(x, static_cast<float>(-config_.weight_clamp), static_cast<float>(config_.weight_clamp));
     }
@@ -97,21 +97,22 @@ void ErlAlgorithm::mutate(Mlp& net) {
 }
 
 void ErlAlgorithm::evolve() {
-  const std::vector<int> ranked = rank_population(population_);
+  std::vector<Individual>& population = individuals();
+  const std::vector<int> ranked = rank_population(population);
   const int n_elites = config_.population.elites();
   // Parents chosen before any slot is overwritten; elites stay as they are.
   std::vector<Mlp> parents;
-  for (std::size_t k = n_elites; k < ranked.size(); ++k) parents.push_back(population_[tournament(ranked)].actor);
+  for (std::size_t k = n_elites; k < ranked.size(); ++k) parents.push_back(population[tournament(ranked)].actor);
   for (std::size_t k = n_elites; k < ranked.size(); ++k) {
-    Individual& child = population_[ranked[k]];
+    Individual& child = population[ranked[k]];
     hard_copy(child.actor, parents[k - n_elites]);
     child.evaluated = false;
   }
   for (std::size_t k = n_elites; k + 1 < ranked.size(); k += 2) {
-    if (rng_.uniform() < config_.crossover_prob) crossover(population_[ranked[k]].actor, population_[ranked[k + 1]].actor);
+    if (rng().uniform() < config_.crossover_prob) crossover(population[ranked[k]].actor, population[ranked[k + 1]].actor);
   }
   for (std::size_t k = n_elites; k < ranked.size(); ++k) {
-    if (rng_.uniform() < config_.mutation_prob) mutate(population_[ranked[k]].actor);
+    if (rng().uniform() < config_.mutation_prob) mutate(population[ranked[k]].actor);
   }
 }
 
@@ -119,22 +120,23 @@ long ErlAlgorithm::iterate() {
   // Evaluate the population (no early termination: every experience goes to R).
   const EarlyTerminationRule keep_all{false, 0};
   long steps = 0;
-  for (std::size_t i = 0; i < population_.size(); ++i) {
+  std::vector<Individual>& population = individuals();
+  for (std::size_t i = 0; i < population.size(); ++i) {
     double total = 0.0;
     for (int e = 0; e < config_.episodes_per_individual; ++e) {
       const Evaluation ev = evaluate_individual(static_cast<int>(i), keep_all);
       total += ev.fitness;
       steps += ev.steps;
     }
-    population_[i].fitness = total / config_.episodes_per_individual;
+    population[i].fitness = total / config_.episodes_per_individual;
   }
   evolve();
-  ++generations_;
+  end_generation();
   // The RL actor's rollout with exploration noise, then one update per frame of the generation.
   steps += evaluate_rl(true, keep_all).steps;
   gradient_steps(steps);
   // Synchronisation: the RL actor over the worst individual.
-  if (generations_ % config_.sync_period == 0) copy_rl_into(rank_population(population_).back(), std::nullopt);
+  if (generations() % config_.sync_period == 0) copy_rl_into(rank_population(population).back(), std::nullopt);
   return steps;
 }
 

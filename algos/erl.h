@@ -37,6 +37,7 @@ class ErlAlgorithm final : public EvolutionaryAlgorithm {
   long iterate() override;
 
  private:
+  [[nodiscard]] const PopulationConfig& population_config() const override { return config_.population; }
   void evolve();
   int tournament(const std::vector<int>& ranked);
   void crossover(Mlp& a, Mlp& b);

@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace aerl {
 namespace {
@@ -26,16 +27,15 @@ int PopulationConfig::elites() const {
   return std::max(1, static_cast<int>(std::lround(elite_fraction * population_size)));
 }
 
-EvolutionaryAlgorithm::EvolutionaryAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, PopulationConfig config,
-                                             Rng rng)
+EvolutionaryAlgorithm::EvolutionaryAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env,
+                                             const PopulationConfig& config, Rng rng)
     : learner_(std::move(learner)),
       env_(env),
-      population_config_(config),
       rng_(rng),
       replay_(static_cast<std::size_t>(learner_->base_config().buffer_size),
               static_cast<int>(env.spec().observation_space.size()), static_cast<int>(env.spec().action_space.size())),
       staging_(static_cast<std::size_t>(env.spec().max_episode_steps), replay_.obs_dim(), replay_.act_dim()) {
-  population_config_.validate();
+  config.validate();
   for (int i = 0; i < config.population_size; ++i) {
     Individual individual{Mlp(learner_->actor().spec())};
     Rng init(rng_.next_u64(), kPopulationStream + static_cast<std::uint64_t>(i));
@@ -45,7 +45,7 @@ EvolutionaryAlgorithm::EvolutionaryAlgorithm(std::unique_ptr<ActorCritic> learne
 }
 
 const Mlp& EvolutionaryAlgorithm::evaluation_actor() const {
-  const int best = rank_population(population_, population_config_.stopped_last).front();
+  const int best = rank_population(population_, population_config().stopped_last).front();
   return population_[best].evaluated ? population_[best].actor : learner_->actor();
 }
 
@@ -55,11 +55,11 @@ Evaluation EvolutionaryAlgorithm::evaluate_rl(bool explore, const EarlyTerminati
   const Actor act = explore ? Actor([&](auto obs, auto a) { learner.explore(obs, a); })
                             : Actor([&](auto obs, auto a) { learner.act(obs, a); });
   const Evaluation e = evaluate_with_early_termination(env_, rng_.next_u64(), act, rule, average_, staging_, replay_);
-  rl_steps_ += e.steps;
+  account_.rl_steps += e.steps;
   ++episodes_;
   if (e.stopped) {
-    ++evals_stopped_;
-    steps_discarded_ += e.steps;
+    ++account_.evals_stopped;
+    account_.steps_discarded += e.steps;
   }
   last_rl_fitness_ = e.fitness;
   return e;
@@ -72,18 +72,18 @@ Evaluation EvolutionaryAlgorithm::evaluate_individual(int i, const EarlyTerminat
   population_[i].fitness = e.fitness;
   population_[i].evaluated = true;
   population_[i].stopped = e.stopped;
-  pop_steps_ += e.steps;
+  account_.pop_steps += e.steps;
   ++episodes_;
   if (e.stopped) {
-    ++evals_stopped_;
-    steps_discarded_ += e.steps;
-    pop_steps_saved_ += env_.spec().max_episode_steps - e.steps;
+    ++account_.evals_stopped;
+    account_.steps_discarded += e.steps;
+    account_.pop_steps_saved += env_.spec().max_episode_steps - e.steps;
   }
   return e;
 }
 
 void EvolutionaryAlgorithm::gradient_steps(long n) {
-  if (rl_steps_ + pop_steps_ < learner_->base_config().learning_starts || replay_.size() == 0) return;
+  if (account_.rl_steps + account_.pop_steps < learner_->base_config().learning_starts || replay_.size() == 0) return;
   for (long k = 0; k < n; ++k) learner_->update(replay_);
 }
 
@@ -94,20 +94,21 @@ void EvolutionaryAlgorithm::copy_rl_into(int i, std::optional<double> fitness) {
   population_[i].stopped = false;
 }
 
-std::vector<std::string> EvolutionaryAlgorithm::generation_log_columns() {
-  return {"generation", "steps", "sigma", "sigma_upper", "sigma_lower", "increase"};
+void EvolutionaryAlgorithm::end_generation(std::optional<MutationStrength> strength, std::optional<bool> increase) {
+  if (strength) {
+    new_generations_.push_back(
+        {account_.generations, account_.rl_steps + account_.pop_steps, *strength, increase});
+  }
+  ++account_.generations;
 }
 
-void EvolutionaryAlgorithm::log_generation(const MutationStrength& s, std::optional<bool> increase) {
-  if (!generation_log_) return;
-  generation_log_({static_cast<double>(generations_), static_cast<double>(rl_steps_ + pop_steps_), s.sigma, s.upper,
-                   s.lower, increase ? (*increase ? 1.0 : 0.0) : kNone});
-}
+std::vector<GenerationRecord> EvolutionaryAlgorithm::take_generations() { return std::exchange(new_generations_, {}); }
 
 std::vector<std::string> EvolutionaryAlgorithm::log_columns() const {
-  return {"sigma",    "sigma_upper", "sigma_lower",   "pop_best",        "pop_mean",    "rl_steps",
-          "pop_steps", "evals_stopped", "steps_discarded", "pop_steps_saved", "generations", "rl_fitness",
-          "updates"};
+  std::vector<std::string> columns{"sigma", "sigma_upper", "sigma_lower", "pop_best", "pop_mean"};
+  for (std::string& c : StepAccount::columns()) columns.push_back(std::move(c));
+  columns.insert(columns.end(), {"rl_fitness", "updates"});
+  return columns;
 }
 
 std::vector<double> EvolutionaryAlgorithm::log_values() const {
@@ -121,19 +122,11 @@ std::vector<double> EvolutionaryAlgorithm::log_values() const {
     ++finished;
   }
   const auto s = strength();
-  return {s ? s->sigma : kNone,
-          s ? s->upper : kNone,
-          s ? s->lower : kNone,
-          best,
-          finished > 0 ? sum / finished : kNone,
-          static_cast<double>(rl_steps_),
-          static_cast<double>(pop_steps_),
-          static_cast<double>(evals_stopped_),
-          static_cast<double>(steps_discarded_),
-          static_cast<double>(pop_steps_saved_),
-          static_cast<double>(generations_),
-          last_rl_fitness_,
-          static_cast<double>(learner_->updates())};
+  std::vector<double> values{s ? s->sigma : kNone, s ? s->upper : kNone, s ? s->lower : kNone, best,
+                             finished > 0 ? sum / finished : kNone};
+  for (double v : account_.values()) values.push_back(v);
+  values.insert(values.end(), {last_rl_fitness_, static_cast<double>(learner_->updates())});
+  return values;
 }
 
 }  // namespace aerl

@@ -2,7 +2,6 @@
 /// @file What AERL and ERL share: an RL learner beside a population of actors, one replay
 /// buffer R, the step accounting of Section 4.2 and the progress columns.
 
-#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -33,9 +32,6 @@ struct PopulationConfig {
   [[nodiscard]] int elites() const;
 };
 
-/// A row of sigma.csv: one per EA generation.
-using GenerationLog = std::function<void(const std::vector<double>& row)>;
-
 /// Base of AERL and ERL. Every environment step of the RL actor and of every individual
 /// counts toward the budget; the learner makes one gradient update per environment step.
 class EvolutionaryAlgorithm : public Algorithm {
@@ -45,6 +41,8 @@ class EvolutionaryAlgorithm : public Algorithm {
   [[nodiscard]] long episodes() const override { return episodes_; }
   [[nodiscard]] std::vector<std::string> log_columns() const override;
   [[nodiscard]] std::vector<double> log_values() const override;
+  [[nodiscard]] StepAccount step_account() const override { return account_; }
+  [[nodiscard]] std::vector<GenerationRecord> take_generations() override;
 
   /// The population.
   [[nodiscard]] const std::vector<Individual>& population() const { return population_; }
@@ -53,27 +51,21 @@ class EvolutionaryAlgorithm : public Algorithm {
   /// The shared replay buffer R.
   [[nodiscard]] const ReplayBuffer& replay() const { return replay_; }
   /// EA generations run.
-  [[nodiscard]] long generations() const { return generations_; }
-  /// Steps taken by the RL actor, and by the population (cumulative).
-  [[nodiscard]] long rl_steps() const { return rl_steps_; }
-  /// Steps taken by the population's evaluations (cumulative).
-  [[nodiscard]] long pop_steps() const { return pop_steps_; }
-  /// Evaluations stopped early, and the steps they took (whose experience was discarded).
-  [[nodiscard]] long evals_stopped() const { return evals_stopped_; }
-  /// Steps of stopped evaluations (discarded experience).
-  [[nodiscard]] long steps_discarded() const { return steps_discarded_; }
-  /// Population steps early termination saved: for each stopped individual, the steps left to
-  /// the time limit (exact for tasks that never terminate, an upper bound otherwise).
-  [[nodiscard]] long pop_steps_saved() const { return pop_steps_saved_; }
-  /// Receives sigma.csv's rows (header generation_log_columns()).
-  void set_generation_log(GenerationLog log) { generation_log_ = std::move(log); }
-  /// The header of sigma.csv.
-  static std::vector<std::string> generation_log_columns();
+  [[nodiscard]] long generations() const { return account_.generations; }
 
  protected:
   /// A population of `config.population_size` actors shaped like the learner's, each
   /// initialised from its own stream of `rng`; `env` is stepped by every evaluation.
-  EvolutionaryAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, PopulationConfig config, Rng rng);
+  EvolutionaryAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const PopulationConfig& config, Rng rng);
+
+  /// The population settings (held by the algorithm's own config).
+  [[nodiscard]] virtual const PopulationConfig& population_config() const = 0;
+  /// The current σ, u and l, for the log (none for ERL).
+  [[nodiscard]] virtual std::optional<MutationStrength> strength() const { return std::nullopt; }
+  /// The population, to select, mutate and re-rank.
+  [[nodiscard]] std::vector<Individual>& individuals() { return population_; }
+  /// The algorithm's generator (evaluation seeds, mutation and selection draws).
+  [[nodiscard]] Rng& rng() { return rng_; }
 
   /// One episode of the RL actor (with its exploration noise if `explore`), counted as RL steps.
   Evaluation evaluate_rl(bool explore, const EarlyTerminationRule& rule);
@@ -84,24 +76,22 @@ class EvolutionaryAlgorithm : public Algorithm {
   /// Overwrites individual `i` with the RL actor; `fitness` is its finished evaluation's return,
   /// or none when the copy is to be evaluated anew.
   void copy_rl_into(int i, std::optional<double> fitness);
-  /// The current σ, u and l, for the log (none for ERL).
-  [[nodiscard]] virtual std::optional<MutationStrength> strength() const { return std::nullopt; }
-  /// Writes one sigma.csv row for the generation just run.
-  void log_generation(const MutationStrength& s, std::optional<bool> increase);
+  /// Counts the generation just run; with `strength` (AERL), records it and the `increase`
+  /// that produced it for take_generations().
+  void end_generation(std::optional<MutationStrength> strength = std::nullopt,
+                      std::optional<bool> increase = std::nullopt);
 
+ private:
   std::unique_ptr<ActorCritic> learner_;
   Env& env_;
-  PopulationConfig population_config_;
   Rng rng_;
   std::vector<Individual> population_;
   ReplayBuffer replay_, staging_;
   StepAverage average_;
-  long generations_ = 0;
+  StepAccount account_;
+  long episodes_ = 0;
   double last_rl_fitness_ = 0.0;
-
- private:
-  long rl_steps_ = 0, pop_steps_ = 0, episodes_ = 0, evals_stopped_ = 0, steps_discarded_ = 0, pop_steps_saved_ = 0;
-  GenerationLog generation_log_;
+  std::vector<GenerationRecord> new_generations_;
 };
 
 }  // namespace aerl

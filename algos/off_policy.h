@@ -25,6 +25,7 @@ class OffPolicyAlgorithm final : public Algorithm {
   [[nodiscard]] long episodes() const override { return episodes_; }
   [[nodiscard]] std::vector<std::string> log_columns() const override;
   [[nodiscard]] std::vector<double> log_values() const override;
+  [[nodiscard]] StepAccount step_account() const override { return {.rl_steps = steps_}; }
 
   /// The learner.
   [[nodiscard]] ActorCritic& learner() { return *learner_; }

@@ -22,37 +22,31 @@ ConfigFields Td3Config::fields() {
 }
 
 Td3::Td3(int obs_dim, int act_dim, const Td3Config& config, Rng rng)
-    : ActorCritic(obs_dim, act_dim, config.base, 2, rng), td3_(config) {
-  td3_.validate();
+    : ActorCritic(obs_dim, act_dim, config.base, 2, rng), config_(config) {
+  config_.validate();
 }
 
 void Td3::explore(std::span<const float> obs, std::span<float> action) {
   act(obs, action);
   for (float& a : action) {
-    a = std::clamp(a + td3_.exploration_noise * static_cast<float>(rng_.normal()), -1.0f, 1.0f);
+    a = std::clamp(a + config_.exploration_noise * static_cast<float>(rng().normal()), -1.0f, 1.0f);
   }
 }
 
-void Td3::update(const ReplayBuffer& buffer) {
-  last_flops_ = 0.0;
-  sample(buffer, batch_);
-  const int n = config_.batch_size;
+void Td3::improve(const TransitionBatch& batch, Matrix& next_action) {
   // Target policy smoothing: a' = clip(π'(s') + clip(ε, ±c), -1, 1), ε ~ N(0, policy_noise).
-  next_action_ = target_actor_.forward(ConstMatrixMap(batch_.next_obs.data(), obs_dim_, n));
-  last_flops_ += target_actor_.forward_flops(n);
-  for (float& a : next_action_.reshaped()) {
-    const float eps = std::clamp(td3_.policy_noise * static_cast<float>(rng_.normal()), -td3_.noise_clip,
-                                 td3_.noise_clip);
+  for (float& a : next_action.reshaped()) {
+    const float eps = std::clamp(config_.policy_noise * static_cast<float>(rng().normal()), -config_.noise_clip,
+                                 config_.noise_clip);
     a = std::clamp(a + eps, -1.0f, 1.0f);
   }
   // Clipped double-Q targets, then both critics regress on them.
-  const Eigen::RowVectorXf& y = targets(batch_, next_action_);
-  critic_step(0, batch_, y);
-  critic_step(1, batch_, y);
-  ++updates_;
+  const Eigen::RowVectorXf& y = targets(batch, next_action);
+  critic_step(0, batch, y);
+  critic_step(1, batch, y);
   // Delayed actor and target updates.
-  if (updates_ % td3_.policy_delay == 0) {
-    actor_step(batch_);
+  if (updates() % config_.policy_delay == 0) {
+    actor_step(batch);
     soft_update_targets();
   }
 }

@@ -24,11 +24,12 @@ class Td3 final : public ActorCritic {
   /// A learner for `obs_dim` → `act_dim`, its networks and noise drawn from `rng`.
   Td3(int obs_dim, int act_dim, const Td3Config& config, Rng rng);
   void explore(std::span<const float> obs, std::span<float> action) override;
-  void update(const ReplayBuffer& buffer) override;
+  [[nodiscard]] const ActorCriticConfig& base_config() const override { return config_.base; }
 
  private:
-  Td3Config td3_;
-  TransitionBatch batch_;
+  void improve(const TransitionBatch& batch, Matrix& next_action) override;
+
+  Td3Config config_;
 };
 
 }  // namespace aerl

@@ -11,16 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "algos/aerl.h"
-#include "algos/presets.h"
-#include "algos/td3.h"
-#include "run/trainer.h"
 #include "bench/ratio_reporter.h"
 #include "core/adaptive_mutation.h"
 #include "core/checkpoint.h"
 #include "core/data_dir.h"
 #include "core/early_termination.h"
 #include "envs/registry.h"
+#include "run/experiment.h"
 
 namespace {
 
@@ -79,14 +76,8 @@ int main(int argc, char** argv) {
   for (const aerl::EnvEntry& entry : aerl::env_entries()) {
     const fs::path policy = data / "policies" / (entry.id + ".ckpt");
     if (!fs::exists(policy)) continue;
-    aerl::Td3Config learner;
-    aerl::AerlConfig config;
-    aerl::TrainerConfig trainer;
-    aerl::ConfigFields fields = learner.fields();
-    fields = aerl::concat(std::move(fields), config.fields());
-    fields = aerl::concat(std::move(fields), trainer.fields());
-    aerl::apply_preset(data / "presets" / "aerl-td3.yml", entry.id, fields);
-    tasks.push_back({&entry, policy, config.min_steps});
+    const auto config = aerl::resolve_config({.algo = "aerl-td3", .env = entry.id});
+    tasks.push_back({&entry, policy, config.at("min_steps").get<int>()});
   }
   aerl::bench::RatioReporter reporter;
   for (const Task& task : tasks) {

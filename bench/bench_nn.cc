@@ -93,10 +93,25 @@ void BM_ActOne(benchmark::State& state) {
 }
 BENCHMARK(BM_ActOne);
 
+// FLOPs of the matrix products of one update of `learner` on a batch of `n`: the target actor,
+// every target critic and every critic's regression step; and, once every `actor_period`
+// updates, the actor step (actor and critic forward, critic backward to its inputs, actor backward).
+double update_flops(const aerl::ActorCritic& learner, int n, int actor_period) {
+  double critics = learner.target_actor().forward_flops(n);
+  for (int i = 0; i < learner.critic_count(); ++i) {
+    const aerl::Mlp& q = learner.critic(i);
+    critics += learner.target_critic(i).forward_flops(n) + q.forward_flops(n) + q.backward_flops(n, false);
+  }
+  const aerl::Mlp& pi = learner.actor();
+  const aerl::Mlp& q = learner.critic(0);
+  const double actor = pi.forward_flops(n) + q.forward_flops(n) + q.backward_flops(n, true) + pi.backward_flops(n, false);
+  return critics + actor / actor_period;
+}
+
 // A whole learner update on a buffer of 100k random transitions (observation 17, action 6),
-// counting the FLOPs of the products it made.
+// with the FLOPs of the products it makes.
 template <class Learner, class Config>
-void learner_update(benchmark::State& state) {
+void learner_update(benchmark::State& state, int actor_period) {
   const int obs = 17, act = 6;
   Config config;
   config.base.buffer_size = 100'000;
@@ -110,22 +125,20 @@ void learner_update(benchmark::State& state) {
     for (float& v : s2) v = static_cast<float>(rng.uniform(-1, 1));
     buffer.add(s, a, static_cast<float>(rng.normal()), s2, false);
   }
-  double flops = 0.0;
-  for (auto _ : state) {
-    learner.update(buffer);
-    flops += learner.last_update_flops();
-  }
+  for (auto _ : state) learner.update(buffer);
   state.SetItemsProcessed(state.iterations());
-  state.counters["gflops"] = benchmark::Counter(flops / 1e9, benchmark::Counter::kIsRate);
+  set_gflops(state, update_flops(learner, config.base.batch_size, actor_period));
 }
 
 // TD3 as its reference makes it: twin 256-256 critics and targets, the actor and targets every
 // second update, batch 256.
-void BM_Td3Update(benchmark::State& state) { learner_update<aerl::Td3, aerl::Td3Config>(state); }
+void BM_Td3Update(benchmark::State& state) {
+  learner_update<aerl::Td3, aerl::Td3Config>(state, aerl::Td3Config{}.policy_delay);
+}
 BENCHMARK(BM_Td3Update)->Unit(benchmark::kMillisecond);
 
 // DDPG as ERL runs it: 128-128 tanh actor and 400-300 ELU critic, both with layer norm, batch 128.
-void BM_DdpgUpdate(benchmark::State& state) { learner_update<aerl::Ddpg, aerl::DdpgConfig>(state); }
+void BM_DdpgUpdate(benchmark::State& state) { learner_update<aerl::Ddpg, aerl::DdpgConfig>(state, 1); }
 BENCHMARK(BM_DdpgUpdate)->Unit(benchmark::kMillisecond);
 
 // The bare single-threaded sgemm (Eigen, the same build flags) of the TD3 update's largest

@@ -11,5 +11,6 @@ add_executable(aerl
   stop_signal.cc
   trace_csv.cc
   train_command.cc
+  train_summary.cc
 )
 target_link_libraries(aerl PRIVATE aerl_run CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,6 +1,8 @@
 // `aerl compare`: trains several algorithms on one env with the same budget and seed, then
 // prints their final scores, wall-clock, environment steps and what early termination saved.
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -8,6 +10,9 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/stop_signal.h"
+#include "cli/train_summary.h"
+#include "core/data_dir.h"
 #include "run/training.h"
 
 namespace aerl::cli {
@@ -25,8 +30,9 @@ struct CompareOptions {
 };
 
 // "name[:key=value[:key=value...]]" → the algorithm name and its overrides.
-TrainOptions entry_options(const CompareOptions& c, const std::string& entry) {
-  TrainOptions o;
+TrainRequest entry_request(const CompareOptions& c, const std::string& entry) {
+  TrainRequest r{.force = true, .show_progress = ::isatty(STDERR_FILENO) == 1};
+  ExperimentSpec& o = r.experiment;
   std::stringstream parts(entry);
   std::getline(parts, o.algo, ':');
   for (std::string kv; std::getline(parts, kv, ':');) o.overrides.push_back(kv);
@@ -35,14 +41,13 @@ TrainOptions entry_options(const CompareOptions& c, const std::string& entry) {
   o.seed = c.seed;
   o.eval_every = c.eval_every;
   o.presets = c.presets;
-  o.force = true;
   std::string label = entry;
   for (char& ch : label) {
     if (ch == ':' || ch == '=' || ch == '/') ch = '_';
   }
   const std::string base = c.out.empty() ? "runs/compare-" + c.env + "-s" + std::to_string(c.seed) : c.out;
-  o.out = base + "/" + label;
-  return o;
+  r.out = base + "/" + label;
+  return r;
 }
 
 void run(const CompareOptions& c) {
@@ -51,7 +56,8 @@ void run(const CompareOptions& c) {
     std::printf("== %s on %s (%ld steps, seed %llu)\n", entry.c_str(), c.env.c_str(), c.steps,
                 static_cast<unsigned long long>(c.seed));
     std::fflush(stdout);
-    rows.emplace_back(entry, run_training(entry_options(c, entry), true));
+    rows.emplace_back(entry, train(entry_request(c, entry), install_stop_handlers()));
+    print_summary(rows.back().second);
   }
   std::printf("\n%s, seed %llu, budget %ld environment steps per run (every individual's counted)\n", c.env.c_str(),
               static_cast<unsigned long long>(c.seed), c.steps);
@@ -61,9 +67,10 @@ void run(const CompareOptions& c) {
     const TrainResult& r = s.result;
     char score[32], saved[32];
     std::snprintf(score, sizeof score, "%.1f ± %.1f", r.final_eval_mean, r.final_eval_std);
-    std::snprintf(saved, sizeof saved, "%ld (%.1f%%)", s.pop_steps_saved, 100.0 * saved_fraction(s));
+    const StepAccount& a = s.steps;
+    std::snprintf(saved, sizeof saved, "%ld (%.1f%%)", a.pop_steps_saved, 100.0 * a.saved_fraction());
     std::printf("%-34s %20s %10.1f %8.1f %9ld %9ld %9ld %8ld %16s\n", entry.c_str(), score, r.best_eval_mean, r.wall_s,
-                r.steps, s.rl_steps, s.pop_steps, s.evals_stopped, saved);
+                r.steps, a.rl_steps, a.pop_steps, a.evals_stopped, saved);
   }
 }
 
@@ -71,7 +78,7 @@ void run(const CompareOptions& c) {
 
 void add_compare_command(CLI::App& app) {
   auto c = std::make_shared<CompareOptions>();
-  c->presets = default_presets_dir();
+  c->presets = data_path("presets").string();
   auto* cmd = app.add_subcommand("compare", "Train several algorithms with one budget and seed, and compare them");
   cmd->add_option("--env", c->env, "Environment id (see `aerl envs`)")->required();
   cmd->add_option("--steps", c->steps, "Environment-step budget of each run")->required()->check(CLI::PositiveNumber);

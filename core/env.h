@@ -55,8 +55,6 @@ class Env {
 
   /// The spec shared by every instance of this environment.
   [[nodiscard]] const EnvSpec& spec() const { return *spec_; }
-  /// The spec as a shared handle (it outlives the environment).
-  [[nodiscard]] std::shared_ptr<const EnvSpec> spec_ptr() const { return spec_; }
 
   /// Starts an episode from `seed` and writes the first observation.
   /// Throws std::invalid_argument when `observation` has the wrong size.

@@ -16,6 +16,9 @@ endif()
 configure_file(build_info.h.in "${PROJECT_BINARY_DIR}/generated/run/build_info.h" @ONLY)
 
 add_library(aerl_run
+  experiment.cc
+  report.cc
+  run_dir.cc
   trainer.cc
   training.cc
 )

@@ -6,7 +6,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/checkpoint.h"
 #include "core/mlp_policy.h"
 #include "core/rollout.h"
 
@@ -27,8 +26,9 @@ ConfigFields TrainerConfig::fields() {
           config_field("eval_episodes", eval_episodes)};
 }
 
-Trainer::Trainer(TrainerConfig config, Algorithm& algorithm, Env& eval_env, const RunLog& log, std::uint64_t seed)
-    : config_(config), algorithm_(algorithm), eval_env_(eval_env), log_(log), seed_(seed) {
+Trainer::Trainer(TrainerConfig config, Algorithm& algorithm, Env& eval_env, RunDir& dir, std::uint64_t seed,
+                 bool generations)
+    : config_(config), algorithm_(algorithm), eval_env_(eval_env), dir_(dir), seed_(seed), generations_(generations) {
   config_.validate();
 }
 
@@ -37,9 +37,8 @@ TrainResult Trainer::run(const std::atomic<bool>& stop, bool show_progress) {
   const auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
 
-  std::vector<std::string> columns{"steps", "episodes", "wall_s", "fps", "eval_mean", "eval_std"};
-  for (const std::string& c : algorithm_.log_columns()) columns.push_back(c);
-  RunLog::Table progress = log_.table("progress.csv", columns);
+  dir_.start_progress(algorithm_.log_columns());
+  if (generations_) dir_.start_generations();
   Rng eval_seeds(seed_, kEvalStream);
   const EnvSpec& spec = eval_env_.spec();
 
@@ -54,16 +53,15 @@ TrainResult Trainer::run(const std::atomic<bool>& stop, bool show_progress) {
     result.final_eval_mean = stats.mean;
     result.final_eval_std = stats.std;
     const double wall = elapsed();
-    std::vector<double> row{static_cast<double>(result.steps), static_cast<double>(algorithm_.episodes()), wall,
-                            result.steps / std::max(wall, 1e-9), stats.mean, stats.std};
-    for (double v : algorithm_.log_values()) row.push_back(v);
-    progress.append(row);
-    save_checkpoint(log_.dir() / "last.ckpt", algorithm_.evaluation_actor());
-    if (!has_best || stats.mean > result.best_eval_mean) {
+    dir_.append_progress({result.steps, algorithm_.episodes(), wall, result.steps / std::max(wall, 1e-9), stats.mean,
+                          stats.std},
+                         algorithm_.log_values());
+    const bool best = !has_best || stats.mean > result.best_eval_mean;
+    if (best) {
       has_best = true;
       result.best_eval_mean = stats.mean;
-      save_checkpoint(log_.dir() / "best.ckpt", algorithm_.evaluation_actor());
     }
+    dir_.save_checkpoints(algorithm_.evaluation_actor(), best);
   };
 
   long next_eval = config_.eval_every;
@@ -71,6 +69,7 @@ TrainResult Trainer::run(const std::atomic<bool>& stop, bool show_progress) {
   long evaluated_at = -1;
   while (result.steps < config_.steps && !stop.load()) {
     result.steps += algorithm_.iterate();
+    if (generations_) dir_.append_generations(algorithm_.take_generations());
     if (result.steps >= next_eval) {
       evaluate();
       evaluated_at = result.steps;

@@ -7,7 +7,7 @@
 #include "algos/algorithm.h"
 #include "algos/config_fields.h"
 #include "core/env.h"
-#include "core/run_log.h"
+#include "run/run_dir.h"
 
 namespace aerl {
 
@@ -35,14 +35,16 @@ struct TrainResult {
 
 /// Runs an Algorithm for a step budget. Every `eval_every` steps it evaluates the algorithm's
 /// evaluation actor for `eval_episodes` episodes on its own env instance with its own seeds,
-/// appends a row to progress.csv (steps, episodes, wall_s, fps, eval_mean, eval_std, then the
-/// algorithm's columns) and writes last.ckpt and, when the mean improved, best.ckpt.
-/// Every file is written atomically; a stop request ends the run after the current unit of work
-/// with a final evaluation, so that all files are complete.
+/// appends a row to progress.csv (the Trainer's columns, then the algorithm's) and writes
+/// last.ckpt and, when the mean improved, best.ckpt; the generations the algorithm reports go
+/// to sigma.csv when `generations` is set. A stop request ends the run after the current unit
+/// of work with a final evaluation, so that all files are complete.
 class Trainer {
  public:
-  /// `eval_env` is used for evaluations only; `seed` derives their episode seeds.
-  Trainer(TrainerConfig config, Algorithm& algorithm, Env& eval_env, const RunLog& log, std::uint64_t seed);
+  /// `eval_env` is used for evaluations only; `seed` derives their episode seeds; `dir` receives
+  /// every row and checkpoint.
+  Trainer(TrainerConfig config, Algorithm& algorithm, Env& eval_env, RunDir& dir, std::uint64_t seed,
+          bool generations);
 
   /// Trains until the budget is spent or `stop` becomes true; a progress line goes to stderr
   /// when `show_progress`.
@@ -52,8 +54,9 @@ class Trainer {
   TrainerConfig config_;
   Algorithm& algorithm_;
   Env& eval_env_;
-  const RunLog& log_;
+  RunDir& dir_;
   std::uint64_t seed_;
+  bool generations_;
 };
 
 }  // namespace aerl

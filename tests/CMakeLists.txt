@@ -7,7 +7,6 @@ function(aerl_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE AERL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   if(T_LABELS)
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 1800)
     # The labels are set once the tests are discovered: gtest_discover_tests would split a list.
@@ -33,11 +32,13 @@ aerl_add_test(envs_test
   LIBS aerl_envs)
 aerl_add_test(algos_test
   SOURCES algos/actor_critic_test.cc algos/aerl_test.cc algos/presets_test.cc
-  LIBS aerl_algos aerl_envs)
-aerl_add_test(run_test SOURCES run/trainer_test.cc LIBS aerl_run)
-aerl_add_test(learning_test SOURCES algos/learning_test.cc LIBS aerl_algos aerl_envs LABELS learning)
-aerl_add_test(sparse_reward_test SOURCES algos/sparse_reward_test.cc LIBS aerl_algos aerl_envs LABELS learning slow)
-aerl_add_test(cli_test SOURCES cli/cli_test.cc LIBS nlohmann_json::nlohmann_json)
+  LIBS aerl_run)
+aerl_add_test(run_test
+  SOURCES run/experiment_test.cc run/run_dir_test.cc run/trainer_test.cc run/training_test.cc
+  LIBS aerl_run)
+aerl_add_test(learning_test SOURCES algos/learning_test.cc LIBS aerl_run LABELS learning)
+aerl_add_test(sparse_reward_test SOURCES algos/sparse_reward_test.cc LIBS aerl_run LABELS learning slow)
+aerl_add_test(cli_test SOURCES cli/cli_test.cc LIBS aerl_core nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>")
 add_dependencies(cli_test aerl)
 aerl_add_test(box2d_test

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "algos/ddpg.h"
@@ -25,6 +26,28 @@ ReplayBuffer toy_buffer(int obs_dim, int act_dim) {
   return buffer;
 }
 
+// Mean squared TD error of critic `i` of `learner` on `batch` against its current targets
+// r + γ·not_done·min_j Q'_j(s', π'(s')), computed on copies of its networks.
+double td_error(const ActorCritic& learner, const TransitionBatch& batch, int i) {
+  const int n = static_cast<int>(batch.obs.cols());
+  const int obs_dim = static_cast<int>(batch.obs.rows()), act_dim = static_cast<int>(batch.action.rows());
+  Mlp target_actor = learner.target_actor();
+  Matrix input(obs_dim + act_dim, n);
+  input.topRows(obs_dim) = batch.next_obs;
+  input.bottomRows(act_dim) = target_actor.forward(ConstMatrixMap(batch.next_obs.data(), obs_dim, n));
+  Eigen::RowVectorXf next_q = Eigen::RowVectorXf::Constant(n, std::numeric_limits<float>::infinity());
+  for (int j = 0; j < learner.critic_count(); ++j) {
+    Mlp target = learner.target_critic(j);
+    next_q = next_q.cwiseMin(target.forward(ConstMatrixMap(input.data(), input.rows(), n)));
+  }
+  const Eigen::RowVectorXf y = batch.reward + learner.base_config().gamma * batch.not_done.cwiseProduct(next_q);
+  input.topRows(obs_dim) = batch.obs;
+  input.bottomRows(act_dim) = batch.action;
+  Mlp critic = learner.critic(i);
+  const Eigen::RowVectorXf q = critic.forward(ConstMatrixMap(input.data(), input.rows(), n));
+  return (q - y).squaredNorm() / n;
+}
+
 Td3Config small_td3() {
   Td3Config c;
   c.base.actor_hidden = c.base.critic_hidden = {32, 32};
@@ -39,10 +62,10 @@ TEST(Td3Test, UpdatesLowerTheTdErrorOnAFixedBatch) {
   TransitionBatch fixed;
   Rng rng(5);
   buffer.sample(64, rng, fixed);
-  const double before = td3.td_error(fixed, 0);
+  const double before = td_error(td3, fixed, 0);
   for (int i = 0; i < 200; ++i) td3.update(buffer);
-  EXPECT_LT(td3.td_error(fixed, 0), 0.5 * before);
-  EXPECT_LT(td3.td_error(fixed, 1), 0.5 * before);
+  EXPECT_LT(td_error(td3, fixed, 0), 0.5 * before);
+  EXPECT_LT(td_error(td3, fixed, 1), 0.5 * before);
   EXPECT_EQ(td3.updates(), 200);
 }
 
@@ -127,13 +150,13 @@ TEST(DdpgTest, UpdatesLowerTheTdErrorAndMoveTargetsByTau) {
   TransitionBatch fixed;
   Rng rng(5);
   buffer.sample(64, rng, fixed);
-  const double before = ddpg.td_error(fixed, 0);
+  const double before = td_error(ddpg, fixed, 0);
   const Mlp target_before = ddpg.target_critic(0);
   ddpg.update(buffer);
   const auto t = ddpg.target_critic(0).parameters(), c = ddpg.critic(0).parameters(), b = target_before.parameters();
   for (std::size_t i = 0; i < t.size(); ++i) ASSERT_NEAR(t[i], 0.1f * c[i] + 0.9f * b[i], 1e-6);
   for (int i = 0; i < 300; ++i) ddpg.update(buffer);
-  EXPECT_LT(ddpg.td_error(fixed, 0), 0.5 * before);
+  EXPECT_LT(td_error(ddpg, fixed, 0), 0.5 * before);
 }
 
 TEST(ActorCriticConfigTest, ValidateNamesTheField) {

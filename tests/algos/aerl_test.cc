@@ -34,11 +34,11 @@ class ActionRewardEnv final : public Env {
 };
 
 // A learner whose actor outputs a scripted constant: the i-th RL evaluation acts with
-// schedule[min(i, end)]; exploration is the same constant, updates only count.
+// schedule[min(i, end)]; exploration is the same constant, updates change nothing.
 class ScriptedLearner final : public ActorCritic {
  public:
   explicit ScriptedLearner(std::vector<float> schedule)
-      : ActorCritic(1, 1, config(), 1, Rng(0)), schedule_(std::move(schedule)) {}
+      : ActorCritic(1, 1, config(), 1, Rng(0)), config_(config()), schedule_(std::move(schedule)) {}
   static ActorCriticConfig config() {
     ActorCriticConfig c;
     c.actor_hidden = c.critic_hidden = {2};
@@ -54,9 +54,12 @@ class ScriptedLearner final : public ActorCritic {
     out.bias.setConstant(std::atanh(a));
   }
   void explore(std::span<const float> obs, std::span<float> action) override { act(obs, action); }
-  void update(const ReplayBuffer&) override { ++updates_; }
+  [[nodiscard]] const ActorCriticConfig& base_config() const override { return config_; }
 
  private:
+  void improve(const TransitionBatch&, Matrix&) override {}
+
+  ActorCriticConfig config_;
   std::vector<float> schedule_;
   std::size_t episode_ = 0;
 };
@@ -90,7 +93,7 @@ TEST(AerlTest, EvolutionRunsOnlyAfterKStagnantEvaluations) {
   long total = 0;
   for (long s : steps) total += s;
   EXPECT_EQ(aerl.learner().updates(), total);
-  EXPECT_EQ(aerl.rl_steps() + aerl.pop_steps(), total);
+  EXPECT_EQ(aerl.step_account().rl_steps + aerl.step_account().pop_steps, total);
 }
 
 TEST(AerlTest, RlActorIsCopiedInWhenItBeatsThePopulation) {
@@ -120,9 +123,9 @@ TEST(AerlTest, RlActorIsStoppedOnlyWhenConfigured) {
     AerlAlgorithm aerl(std::make_unique<ScriptedLearner>(std::vector<float>{0.5f, -0.5f}), env, c, Rng(9));
     aerl.iterate();
     aerl.iterate();
-    EXPECT_EQ(aerl.evals_stopped(), stoppable ? 1 : 0);
+    EXPECT_EQ(aerl.step_account().evals_stopped, stoppable ? 1 : 0);
     EXPECT_EQ(aerl.replay().size(), stoppable ? 10u : 20u);
-    EXPECT_EQ(aerl.rl_steps(), stoppable ? 13 : 20);
+    EXPECT_EQ(aerl.step_account().rl_steps, stoppable ? 13 : 20);
   }
 }
 
@@ -139,19 +142,24 @@ TEST(AerlTest, FixedSigmaAblationNeverAdapts) {
 TEST(AerlTest, AdaptiveSigmaFollowsAlgorithmOne) {
   ActionRewardEnv env;
   AerlAlgorithm aerl(std::make_unique<ScriptedLearner>(std::vector<float>{0.1f}), env, config(0), Rng(4));
-  std::vector<std::vector<double>> rows;
-  aerl.set_generation_log([&](const std::vector<double>& row) { rows.push_back(row); });
-  for (int i = 0; i < 6; ++i) aerl.iterate();
+  std::vector<GenerationRecord> rows;
+  for (int i = 0; i < 6; ++i) {
+    aerl.iterate();
+    for (const GenerationRecord& g : aerl.take_generations()) rows.push_back(g);
+  }
   ASSERT_EQ(rows.size(), 6u);
-  EXPECT_EQ(rows[0][2], 0.1);
-  EXPECT_TRUE(std::isnan(rows[0][5])) << "the first generation uses the initial σ";
+  EXPECT_TRUE(aerl.take_generations().empty()) << "each generation is reported once";
+  EXPECT_EQ(rows[0].strength.sigma, 0.1);
+  EXPECT_FALSE(rows[0].increase.has_value()) << "the first generation uses the initial σ";
   // Each later row is Algorithm 1 applied to the previous one with the logged flag.
   for (std::size_t g = 1; g < rows.size(); ++g) {
-    MutationStrength s{rows[g - 1][2], rows[g - 1][3], rows[g - 1][4]};
-    update_strength(s, rows[g][5] == 1.0);
-    EXPECT_DOUBLE_EQ(rows[g][2], s.sigma) << g;
-    EXPECT_DOUBLE_EQ(rows[g][3], s.upper) << g;
-    EXPECT_DOUBLE_EQ(rows[g][4], s.lower) << g;
+    EXPECT_EQ(rows[g].generation, static_cast<long>(g));
+    ASSERT_TRUE(rows[g].increase.has_value());
+    MutationStrength s = rows[g - 1].strength;
+    update_strength(s, *rows[g].increase);
+    EXPECT_DOUBLE_EQ(rows[g].strength.sigma, s.sigma) << g;
+    EXPECT_DOUBLE_EQ(rows[g].strength.upper, s.upper) << g;
+    EXPECT_DOUBLE_EQ(rows[g].strength.lower, s.lower) << g;
   }
 }
 
@@ -167,11 +175,11 @@ TEST(AerlTest, WithoutEarlyTerminationEveryExperienceIsStored) {
     AerlAlgorithm aerl(std::make_unique<Td3>(3, 1, td3, Rng(5)), env, c, Rng(6));
     long steps = 0;
     for (int i = 0; i < 6; ++i) steps += aerl.iterate();
-    EXPECT_EQ(aerl.replay().size() + aerl.steps_discarded(), static_cast<std::size_t>(steps));
+    EXPECT_EQ(aerl.replay().size() + aerl.step_account().steps_discarded, static_cast<std::size_t>(steps));
     if (et) {
-      EXPECT_GT(aerl.evals_stopped(), 0) << "random actors on Pendulum fall below the running average";
+      EXPECT_GT(aerl.step_account().evals_stopped, 0) << "random actors on Pendulum fall below the running average";
     } else {
-      EXPECT_EQ(aerl.evals_stopped(), 0);
+      EXPECT_EQ(aerl.step_account().evals_stopped, 0);
       EXPECT_EQ(aerl.replay().size(), static_cast<std::size_t>(steps));
     }
   }
@@ -232,8 +240,8 @@ TEST(ErlTest, ElitesSurviveUnchangedAndMutationLeavesBiases) {
     }
     EXPECT_TRUE(found) << i;
   }
-  EXPECT_EQ(erl.evals_stopped(), 0);
-  EXPECT_EQ(erl.replay().size(), static_cast<std::size_t>(erl.rl_steps() + erl.pop_steps()));
+  EXPECT_EQ(erl.step_account().evals_stopped, 0);
+  EXPECT_EQ(erl.replay().size(), static_cast<std::size_t>(erl.step_account().rl_steps + erl.step_account().pop_steps));
 }
 
 }  // namespace

@@ -10,15 +10,15 @@ namespace {
 using learning::train;
 
 TEST(LearningTest, Td3SolvesPendulumIn20kSteps) {
-  EXPECT_GE((train<Td3Config, Td3>("td3", "Pendulum-v1", 20'000)), -250.0);
+  EXPECT_GE(train("td3", "Pendulum-v1", 20'000), -250.0);
 }
 
 TEST(LearningTest, DdpgLearnsPendulumIn20kSteps) {
-  EXPECT_GE((train<DdpgConfig, Ddpg>("ddpg", "Pendulum-v1", 20'000)), -400.0);
+  EXPECT_GE(train("ddpg", "Pendulum-v1", 20'000), -400.0);
 }
 
 TEST(LearningTest, AerlTd3SolvesPendulumIn30kSteps) {
-  EXPECT_GE((train<Td3Config, Td3, AerlConfig>("aerl-td3", "Pendulum-v1", 30'000)), -250.0);
+  EXPECT_GE(train("aerl-td3", "Pendulum-v1", 30'000), -250.0);
 }
 
 }  // namespace

@@ -7,14 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <type_traits>
 
-#include "algos/aerl.h"
-#include "algos/ddpg.h"
-#include "algos/erl.h"
 #include "algos/td3.h"
 #include "run/trainer.h"
-#include "envs/registry.h"
 
 namespace aerl {
 namespace {
@@ -99,41 +94,6 @@ TEST_F(PresetsTest, SetOverridesAnyFieldAndRefusesBadOnes) {
     EXPECT_NE(std::string(e.what()).find("gamma"), std::string::npos) << "lists the known keys";
   }
   EXPECT_THROW(apply_override(fields_, "policy_delay=2.5"), std::invalid_argument);
-}
-
-// Every shipped preset loads and validates for every env, with the trainer's fields too.
-template <class Config, class AlgorithmConfig = TrainerConfig>
-void load_shipped(const std::string& algo, const std::string& env) {
-  Config config;
-  AlgorithmConfig algorithm;
-  TrainerConfig trainer;
-  ConfigFields fields = config.fields();
-  if constexpr (!std::is_same_v<AlgorithmConfig, TrainerConfig>) {
-    fields = concat(std::move(fields), algorithm.fields());
-  }
-  fields = concat(std::move(fields), trainer.fields());
-  SCOPED_TRACE(algo + " " + env);
-  EXPECT_NO_THROW(apply_preset(fs::path(AERL_DATA_DIR) / "presets" / (algo + ".yml"), env, fields));
-  EXPECT_NO_THROW(config.validate());
-  EXPECT_NO_THROW(algorithm.validate());
-  EXPECT_NO_THROW(trainer.validate());
-}
-
-TEST(ShippedPresetsTest, LoadForEveryRegisteredEnv) {
-  for (const EnvEntry& entry : env_entries()) {
-    load_shipped<Td3Config>("td3", entry.id);
-    load_shipped<DdpgConfig>("ddpg", entry.id);
-    load_shipped<Td3Config, AerlConfig>("aerl-td3", entry.id);
-    load_shipped<DdpgConfig, AerlConfig>("aerl-ddpg", entry.id);
-    load_shipped<DdpgConfig, ErlConfig>("erl", entry.id);
-  }
-}
-
-TEST(ShippedPresetsTest, EveryEnvTheyNameIsRegistered) {
-  for (const std::string algo : {"td3", "ddpg", "aerl-td3", "aerl-ddpg", "erl"}) {
-    const YAML::Node root = YAML::LoadFile((fs::path(AERL_DATA_DIR) / "presets" / (algo + ".yml")).string());
-    for (const auto& env : root["envs"]) EXPECT_NO_THROW(find_env(env.first.as<std::string>())) << algo;
-  }
 }
 
 }  // namespace

@@ -22,11 +22,11 @@ using learning::train;
 constexpr long kBudget = 300'000;
 
 TEST(SparseRewardTest, Td3StaysNearZeroOnMountainCar) {
-  EXPECT_LT(std::abs(train<Td3Config, Td3>("td3", "MountainCarContinuous-v0", kBudget)), 1.0);
+  EXPECT_LT(std::abs(train("td3", "MountainCarContinuous-v0", kBudget)), 1.0);
 }
 
 TEST(SparseRewardTest, AerlReachesTheGoalOnMountainCar) {
-  EXPECT_GE((train<Td3Config, Td3, AerlConfig>("aerl-td3", "MountainCarContinuous-v0", kBudget)), 90.0);
+  EXPECT_GE(train("aerl-td3", "MountainCarContinuous-v0", kBudget), 90.0);
 }
 
 }  // namespace

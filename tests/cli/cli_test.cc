@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "core/data_dir.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -273,7 +275,7 @@ TEST_F(CliTest, CompareTabulatesEveryEntry) {
 TEST_F(CliTest, ShippedPoliciesAreTrained) {
   for (const auto& [env, floor] : {std::pair{"LunarLanderContinuous-v3", 200.0}, std::pair{"BipedalWalker-v3", 250.0},
                                    std::pair{"HalfCheetahBulletEnv-v0", 1800.0}}) {
-    const Result r = run(std::string("rollout --episodes 5 --seed 0 --json --env ") + env + " --policy " + AERL_DATA_DIR +
+    const Result r = run(std::string("rollout --episodes 5 --seed 0 --json --env ") + env + " --policy " + aerl::data_dir().string() +
                          "/policies/" + env + ".ckpt");
     ASSERT_EQ(r.code, 0) << env << ": " << r.err;
     EXPECT_GE(nlohmann::json::parse(r.out)["mean_return"].get<double>(), floor) << env;

@@ -70,8 +70,8 @@ std::vector<std::string> lines(const fs::path& p) {
 TEST_F(TrainerTest, EvaluatesEveryEStepsAndWritesCompleteFiles) {
   TimerEnv env(-1, 10), eval_env(-1, 10);
   OffPolicyAlgorithm algo(std::make_unique<Td3>(1, 1, tiny(), Rng(1)), env, Rng(2));
-  const RunLog log(dir_);
-  Trainer trainer(TrainerConfig{.steps = 100, .eval_every = 30, .eval_episodes = 2}, algo, eval_env, log, 3);
+  RunDir dir(dir_, false);
+  Trainer trainer(TrainerConfig{.steps = 100, .eval_every = 30, .eval_episodes = 2}, algo, eval_env, dir, 3, false);
   std::atomic<bool> stop{false};
   const TrainResult r = trainer.run(stop, false);
   EXPECT_EQ(r.steps, 100);
@@ -93,8 +93,8 @@ TEST_F(TrainerTest, EvaluatesEveryEStepsAndWritesCompleteFiles) {
 TEST_F(TrainerTest, StopRequestEndsWithAFinalEvaluation) {
   TimerEnv env(-1, 10), eval_env(-1, 10);
   OffPolicyAlgorithm algo(std::make_unique<Td3>(1, 1, tiny(), Rng(1)), env, Rng(2));
-  const RunLog log(dir_);
-  Trainer trainer(TrainerConfig{.steps = 1000, .eval_every = 500, .eval_episodes = 1}, algo, eval_env, log, 3);
+  RunDir dir(dir_, false);
+  Trainer trainer(TrainerConfig{.steps = 1000, .eval_every = 500, .eval_episodes = 1}, algo, eval_env, dir, 3, false);
   std::atomic<bool> stop{true};
   const TrainResult r = trainer.run(stop, false);
   EXPECT_TRUE(r.interrupted);

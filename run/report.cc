@@ -1,0 +1,154 @@
+#include "run/report.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <tuple>
+
+namespace aerl {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string budget_text(long steps) {
+  if (steps == 0) return "0";
+  if (steps % 1'000'000 == 0) return std::to_string(steps / 1'000'000) + "M";
+  if (steps % 1000 == 0) return std::to_string(steps / 1000) + "k";
+  return std::to_string(steps);
+}
+
+std::string format(const char* pattern, auto... values) {
+  char text[128];
+  std::snprintf(text, sizeof text, pattern, values...);
+  return text;
+}
+
+std::optional<SigmaPath> sigma_path(const std::vector<GenerationRecord>& generations) {
+  if (generations.empty()) return std::nullopt;
+  SigmaPath p{generations.front().strength.sigma, generations.back().strength.sigma,
+              std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+              static_cast<long>(generations.size()), 0};
+  for (const GenerationRecord& g : generations) {
+    p.min = std::min(p.min, g.strength.sigma);
+    p.max = std::max(p.max, g.strength.sigma);
+    if (g.increase == true) ++p.increases;
+  }
+  return p;
+}
+
+// The label of every run: its algorithm and the config keys whose values differ among the runs
+// of its env, algorithm and budget — the configuration tells variants apart, however they were
+// asked for.
+std::vector<std::string> variant_labels(const std::vector<RunRecord>& runs) {
+  std::map<std::tuple<std::string, std::string, long>, std::vector<std::size_t>> same_task;
+  for (std::size_t i = 0; i < runs.size(); ++i) same_task[{runs[i].env, runs[i].algo, runs[i].budget}].push_back(i);
+  std::vector<std::string> labels(runs.size());
+  for (const auto& [key, members] : same_task) {
+    std::vector<std::string> differing;
+    for (std::size_t a : members) {
+      for (const auto& [name, value] : runs[a].config.items()) {
+        if (std::find(differing.begin(), differing.end(), name) != differing.end()) continue;
+        for (std::size_t b : members) {
+          if (runs[b].config.value(name, nlohmann::json()) != value) {
+            differing.push_back(name);
+            break;
+          }
+        }
+      }
+    }
+    for (std::size_t i : members) {
+      std::string diff;
+      for (const std::string& name : differing) {
+        const nlohmann::json v = runs[i].config.value(name, nlohmann::json());
+        const std::string text = v.is_null() ? "unrecorded" : v.is_number_float() ? format("%g", v.get<double>()) : v.dump();
+        diff += (diff.empty() ? "" : ", ") + name + "=" + text;
+      }
+      labels[i] = runs[i].algo + (diff.empty() ? "" : " (" + diff + ")");
+    }
+  }
+  return labels;
+}
+
+ReportRow make_row(const std::vector<const RunRecord*>& members) {
+  const RunRecord& first = *members.front();
+  ReportRow row{.env = first.env, .budget = first.budget};
+  std::vector<double> finals, bests, walls;
+  StepAccount steps;
+  for (const RunRecord* r : members) {
+    double best = -std::numeric_limits<double>::infinity();
+    for (const ProgressRow& p : r->progress) best = std::max(best, p.eval_mean);
+    const ProgressRow& last = r->progress.back();
+    row.seeds.push_back({r->seed, last.eval_mean, last.steps, sigma_path(r->generations)});
+    finals.push_back(last.eval_mean);
+    bests.push_back(best);
+    walls.push_back(last.wall_s);
+    steps += r->steps;
+  }
+  row.final_eval = mean_std(finals);
+  row.best_eval_mean = mean_std(bests).mean;
+  row.wall_s_mean = mean_std(walls).mean;
+  if (first.population) row.saved_fraction = steps.saved_fraction();
+  return row;
+}
+
+}  // namespace
+
+std::vector<RunRecord> collect_runs(const std::vector<fs::path>& paths) {
+  std::vector<RunRecord> runs;
+  for (const fs::path& p : paths) {
+    if (holds_run(p)) {
+      runs.push_back(read_run(p));
+      continue;
+    }
+    if (!fs::is_directory(p)) throw std::runtime_error("'" + p.string() + "' is neither a run directory nor a directory of runs");
+    std::vector<fs::path> dirs;
+    for (const auto& entry : fs::directory_iterator(p)) {
+      if (entry.is_directory() && holds_run(entry.path())) dirs.push_back(entry.path());
+    }
+    if (dirs.empty()) throw std::runtime_error("'" + p.string() + "' holds no run (no */progress.csv)");
+    std::sort(dirs.begin(), dirs.end());
+    for (const fs::path& d : dirs) runs.push_back(read_run(d));
+  }
+  return runs;
+}
+
+std::vector<ReportRow> group_runs(const std::vector<RunRecord>& runs) {
+  const std::vector<std::string> labels = variant_labels(runs);
+  std::map<std::tuple<std::string, std::string, long>, std::vector<const RunRecord*>> groups;
+  for (std::size_t i = 0; i < runs.size(); ++i) groups[{runs[i].env, labels[i], runs[i].budget}].push_back(&runs[i]);
+  std::vector<ReportRow> rows;
+  for (auto& [key, members] : groups) {
+    std::stable_sort(members.begin(), members.end(), [](auto* a, auto* b) { return a->seed < b->seed; });
+    rows.push_back(make_row(members));
+    rows.back().label = std::get<1>(key);
+  }
+  return rows;
+}
+
+std::string markdown_table(const std::vector<ReportRow>& rows) {
+  std::string out =
+      "| env | algorithm | budget | final evaluation by seed | mean ± std over seeds | best evaluation, mean | "
+      "wall s, mean | population steps saved | σ by seed: first → last [min, max], generations (increases) |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
+  for (const ReportRow& row : rows) {
+    std::string by_seed, sigma;
+    for (const SeedResult& s : row.seeds) {
+      by_seed += format("%ss%llu %.1f", by_seed.empty() ? "" : ", ", static_cast<unsigned long long>(s.seed), s.final_eval);
+      if (s.steps < row.budget) by_seed += " (at " + budget_text(s.steps) + ", unfinished)";
+      if (s.sigma) {
+        const SigmaPath& p = *s.sigma;
+        sigma += format("%ss%llu %.3g → %.3g [%.3g, %.3g], %ld (%ld)", sigma.empty() ? "" : "; ",
+                        static_cast<unsigned long long>(s.seed), p.first, p.last, p.min, p.max, p.generations, p.increases);
+      }
+    }
+    const std::string saved = row.saved_fraction ? format("%.1f%%", 100.0 * *row.saved_fraction) : "–";
+    out += "| " + row.env + " | " + row.label + " | " + budget_text(row.budget) + " | " + by_seed + " | " +
+           format("%.1f ± %.1f", row.final_eval.mean, row.final_eval.std) + " | " + format("%.1f", row.best_eval_mean) +
+           " | " + format("%.0f", row.wall_s_mean) + " | " + saved + " | " + (sigma.empty() ? "–" : sigma) + " |\n";
+  }
+  return out;
+}
+
+}  // namespace aerl

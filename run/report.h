@@ -1,0 +1,59 @@
+#pragma once
+/// @file Reading runs for a report and grouping them: by environment, algorithm variant and
+/// budget, with the final evaluation by seed and over seeds, what early termination saved and
+/// how σ moved; and that table as Markdown.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "algos/algorithm.h"
+#include "core/stats.h"
+#include "run/run_dir.h"
+
+namespace aerl {
+
+/// Every run under `paths`: each is a run directory or a directory of run directories (those
+/// read in name order). Throws std::runtime_error naming a path that is neither, or a run that
+/// cannot be read.
+std::vector<RunRecord> collect_runs(const std::vector<std::filesystem::path>& paths);
+
+/// σ over one run's generations.
+struct SigmaPath {
+  double first = 0.0, last = 0.0, min = 0.0, max = 0.0;  ///< σ of the first and last generation, and its range.
+  long generations = 0;  ///< Generations recorded.
+  long increases = 0;    ///< Of them, those adapted with `increase` true.
+};
+
+/// One seed of a report row.
+struct SeedResult {
+  std::uint64_t seed = 0;          ///< The run seed.
+  double final_eval = 0.0;         ///< Its last evaluation's mean return.
+  long steps = 0;                  ///< Steps of that evaluation (below the budget: unfinished).
+  std::optional<SigmaPath> sigma;  ///< σ's path (AERL only).
+};
+
+/// The runs of one environment, algorithm variant and budget.
+struct ReportRow {
+  std::string env;    ///< Environment id.
+  /// The algorithm and, where runs of one env, algorithm and budget were configured differently,
+  /// the keys whose values differ among them, e.g. "aerl-td3 (adaptive_sigma=false)".
+  std::string label;
+  long budget = 0;                  ///< Step budget.
+  std::vector<SeedResult> seeds;    ///< By seed, ascending.
+  MeanStd final_eval;               ///< Over seeds (ddof 0).
+  double best_eval_mean = 0.0;      ///< Mean over seeds of each run's best evaluation.
+  double wall_s_mean = 0.0;         ///< Mean wall-clock seconds.
+  /// Share of the population's steps early termination saved, summed over seeds (none for the
+  /// RL baselines).
+  std::optional<double> saved_fraction;
+};
+
+/// The rows of `runs`, ordered by environment, label and budget.
+std::vector<ReportRow> group_runs(const std::vector<RunRecord>& runs);
+
+/// The rows as one Markdown table.
+std::string markdown_table(const std::vector<ReportRow>& rows);
+
+}  // namespace aerl

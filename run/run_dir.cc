@@ -1,0 +1,131 @@
+#include "run/run_dir.h"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include "core/checkpoint.h"
+
+namespace aerl {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kConfigFile = "config.json";
+constexpr const char* kProgressFile = "progress.csv";
+constexpr const char* kGenerationsFile = "sigma.csv";
+constexpr const char* kLastCheckpoint = "last.ckpt";
+constexpr const char* kBestCheckpoint = "best.ckpt";
+
+std::vector<std::string> progress_columns() { return {"steps", "episodes", "wall_s", "fps", "eval_mean", "eval_std"}; }
+
+RunLog open_log(const fs::path& dir, bool force) {
+  if (holds_run(dir) && !force) {
+    throw std::invalid_argument("run directory '" + dir.string() +
+                                "' already holds a run; choose another --out or pass --force");
+  }
+  return RunLog(dir);
+}
+
+// Column `name` of `table`; throws naming `file` when it has none.
+int required_column(const CsvTable& table, const std::string& name, const fs::path& file) {
+  const int c = table.column(name);
+  if (c < 0) throw std::runtime_error("'" + file.string() + "' has no " + name + " column");
+  return c;
+}
+
+std::vector<ProgressRow> progress_rows(const CsvTable& table, const fs::path& file) {
+  std::vector<int> c;
+  for (const std::string& name : progress_columns()) c.push_back(required_column(table, name, file));
+  std::vector<ProgressRow> rows;
+  for (const auto& r : table.rows) {
+    rows.push_back({static_cast<long>(r[c[0]]), static_cast<long>(r[c[1]]), r[c[2]], r[c[3]], r[c[4]], r[c[5]]});
+  }
+  return rows;
+}
+
+// The step account of the table's last row; the columns an algorithm does not log stay 0.
+StepAccount last_step_account(const CsvTable& table, long steps) {
+  StepAccount account{.rl_steps = steps};
+  const std::vector<std::string> names = StepAccount::columns();
+  long* fields[] = {&account.rl_steps,        &account.pop_steps,       &account.evals_stopped,
+                    &account.steps_discarded, &account.pop_steps_saved, &account.generations};
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const int c = table.column(names[k]);
+    if (c >= 0 && !std::isnan(table.rows.back()[c])) *fields[k] = static_cast<long>(table.rows.back()[c]);
+  }
+  return account;
+}
+
+std::vector<GenerationRecord> generation_rows(const fs::path& file) {
+  if (!fs::exists(file)) return {};
+  const CsvTable table = read_csv_table(file);
+  std::vector<int> c;
+  for (const std::string& name : GenerationRecord::columns()) c.push_back(required_column(table, name, file));
+  std::vector<GenerationRecord> rows;
+  for (const auto& r : table.rows) {
+    if (std::isnan(r[c[2]])) continue;
+    GenerationRecord g{static_cast<long>(r[c[0]]), static_cast<long>(r[c[1]]), {r[c[2]], r[c[3]], r[c[4]]}};
+    if (!std::isnan(r[c[5]])) g.increase = r[c[5]] == 1.0;
+    rows.push_back(g);
+  }
+  return rows;
+}
+
+}  // namespace
+
+RunDir::RunDir(fs::path dir, bool force) : log_(open_log(dir, force)) {}
+
+void RunDir::write_config(const nlohmann::ordered_json& config) const { log_.write(kConfigFile, config.dump(2) + "\n"); }
+
+void RunDir::start_progress(const std::vector<std::string>& algorithm_columns) {
+  std::vector<std::string> columns = progress_columns();
+  columns.insert(columns.end(), algorithm_columns.begin(), algorithm_columns.end());
+  progress_.emplace(log_.table(kProgressFile, columns));
+}
+
+void RunDir::append_progress(const ProgressRow& row, const std::vector<double>& algorithm_values) {
+  std::vector<double> values{static_cast<double>(row.steps), static_cast<double>(row.episodes), row.wall_s, row.fps,
+                             row.eval_mean, row.eval_std};
+  values.insert(values.end(), algorithm_values.begin(), algorithm_values.end());
+  progress_->append(values);
+}
+
+void RunDir::start_generations() { generations_.emplace(log_.table(kGenerationsFile, GenerationRecord::columns())); }
+
+void RunDir::append_generations(const std::vector<GenerationRecord>& generations) {
+  for (const GenerationRecord& g : generations) generations_->append(g.values());
+}
+
+void RunDir::save_checkpoints(const Mlp& actor, bool best) const {
+  save_checkpoint(path() / kLastCheckpoint, actor);
+  if (best) save_checkpoint(path() / kBestCheckpoint, actor);
+}
+
+bool holds_run(const fs::path& dir) { return fs::exists(dir / kProgressFile); }
+
+RunRecord read_run(const fs::path& dir) {
+  const fs::path config_file = dir / kConfigFile, progress_file = dir / kProgressFile;
+  std::ifstream in(config_file);
+  if (!in) throw std::runtime_error("cannot read '" + config_file.string() + "'");
+  RunRecord r{.dir = dir};
+  try {
+    const nlohmann::json config = nlohmann::json::parse(in);
+    r.env = config.at("env").get<std::string>();
+    r.algo = config.at("algo").get<std::string>();
+    r.seed = config.at("seed").get<std::uint64_t>();
+    r.config = config.at("config");
+    r.budget = r.config.at("steps").get<long>();
+  } catch (const nlohmann::json::exception& error) {
+    throw std::runtime_error("'" + config_file.string() + "': " + error.what());
+  }
+  const CsvTable progress = read_csv_table(progress_file);
+  if (progress.rows.empty()) throw std::runtime_error("'" + progress_file.string() + "' has no evaluation yet");
+  r.progress = progress_rows(progress, progress_file);
+  r.population = progress.column(StepAccount::columns()[1]) >= 0;
+  r.steps = last_step_account(progress, r.progress.back().steps);
+  r.generations = generation_rows(dir / kGenerationsFile);
+  return r;
+}
+
+}  // namespace aerl
