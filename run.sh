@@ -64,11 +64,11 @@ cmd=${1:-}
 case "$cmd" in
   main)
     build
-    "$build_dir/bench/aerl" envs
+    "$build_dir/cli/aerl" envs
     echo
     # AERL(TD3) as the paper runs it on Pendulum (no early termination), its early-termination
     # variant (m = 50), ERL and TD3, with one budget and seed.
-    "$build_dir/bench/aerl" compare --env Pendulum-v1 --steps 30000 --seed 0 \
+    "$build_dir/cli/aerl" compare --env Pendulum-v1 --steps 30000 --seed 0 \
       --algos aerl-td3,aerl-td3:early_termination=true,erl,td3 "$@"
     ;;
   test)

@@ -9,8 +9,9 @@
 #include "bench/env_benchmarks.h"
 #include "core/rng.h"
 #include "envs/bullet/fluid_drag.h"
-#include "envs/bullet/locomotion_task.h"
+#include "envs/bullet/robot_env.h"
 #include "envs/bullet/swimmer.h"
+#include "envs/registry.h"
 
 namespace aerl::bench {
 namespace {
@@ -42,18 +43,17 @@ std::vector<int> episode_lengths(Env& env, const std::vector<float>& actions) {
 // The env's own world, replaying the env's episodes (same reset noise, same banked actions times
 // the torque scales, fresh world at the same steps) without any task logic: the same physics work.
 void bare_world(benchmark::State& state, const char* id) {
-  const auto env = make_env(id);
-  auto& locomotion = dynamic_cast<LocomotionEnv&>(*env);
-  const std::size_t n = env->spec().action_space.size();
-  const std::vector<float> actions = random_actions(env->spec().action_space);
-  const std::vector<int> lengths = episode_lengths(*env, actions);
-  MultibodyWorld world(std::make_shared<const mjcf::Model>(locomotion.world().model()));
+  const auto robot = find_env(id).make_robot();
+  const std::size_t n = robot->spec().action_space.size();
+  const std::vector<float> actions = random_actions(robot->spec().action_space);
+  const std::vector<int> lengths = episode_lengths(*robot, actions);
+  MultibodyWorld world(std::make_shared<const mjcf::Model>(robot->world().model()));
   std::vector<double> torques(world.joints().size(), 0.0);
   auto start = [&](std::size_t episode) {
     world.reset();
     Rng rng(episode);
     for (std::size_t a = 0; a < n; ++a)
-      world.set_joint_state(locomotion.actuated_joint(static_cast<int>(a)), rng.uniform(-0.1, 0.1),
+      world.set_joint_state(robot->actuated_joint(static_cast<int>(a)), rng.uniform(-0.1, 0.1),
                             0.0);
   };
   std::size_t k = 0, episode = 0;
@@ -62,7 +62,7 @@ void bare_world(benchmark::State& state, const char* id) {
   for (auto _ : state) {
     for (std::size_t a = 0; a < n; ++a) {
       const int i = static_cast<int>(a);
-      torques[locomotion.actuated_joint(i)] = locomotion.torque_scale(i) * actions[k * n + a];
+      torques[robot->actuated_joint(i)] = robot->torque_scale(i) * actions[k * n + a];
     }
     world.step(torques);
     k = (k + 1) % kActionBank;
@@ -112,9 +112,8 @@ void bare_swimmer_world(benchmark::State& state) {
 
 // A fresh world (every Bullet object rebuilt), as each episode's reset does.
 void world_reset(benchmark::State& state, const char* id) {
-  const auto env = make_env(id);
-  const auto& locomotion = dynamic_cast<const LocomotionEnv&>(*env);
-  MultibodyWorld world(std::make_shared<const mjcf::Model>(locomotion.world().model()));
+  const auto robot = find_env(id).make_robot();
+  MultibodyWorld world(std::make_shared<const mjcf::Model>(robot->world().model()));
   for (auto _ : state) world.reset();
   state.SetItemsProcessed(state.iterations());
 }

@@ -8,16 +8,14 @@
 
 #include "cli/commands.h"
 #include "cli/spec_json.h"
-#include "envs/bullet/locomotion_task.h"
-#include "envs/bullet/swimmer.h"
+#include "envs/bullet/robot_env.h"
 #include "envs/registry.h"
 
 namespace aerl::cli {
 namespace {
 
-/// A Bullet robot's link, joint and world facts, as one JSON object's fields.
-template <class Robot>
-void add_robot(nlohmann::ordered_json& j, const Robot& env) {
+/// A Bullet robot's link, joint, world and medium facts, as one JSON object's fields.
+void add_robot(nlohmann::ordered_json& j, const RobotEnv& env) {
   const MultibodyWorld& world = env.world();
   const WorldSettings& s = world.settings();
   j["model"] = world.model().source;
@@ -55,15 +53,14 @@ void add_robot(nlohmann::ordered_json& j, const Robot& env) {
     o["torque_scale"] = action >= 0 ? env.torque_scale(action) : 0.0;
     j["joints"].push_back(o);
   }
+  if (const auto medium = env.medium()) {
+    j["fluid"] = {{"density", medium->density}, {"viscosity", medium->viscosity}};
+  }
 }
 
-nlohmann::ordered_json describe_json(const Env& env) {
-  nlohmann::ordered_json j = spec_json(env.spec());
-  if (const auto* robot = dynamic_cast<const LocomotionEnv*>(&env)) add_robot(j, *robot);
-  if (const auto* swimmer = dynamic_cast<const Swimmer*>(&env)) {
-    add_robot(j, *swimmer);
-    j["fluid"] = {{"density", Swimmer::kMedium.density}, {"viscosity", Swimmer::kMedium.viscosity}};
-  }
+nlohmann::ordered_json describe_json(const EnvEntry& entry) {
+  nlohmann::ordered_json j = spec_json(*entry.spec());
+  if (entry.make_robot != nullptr) add_robot(j, *entry.make_robot());
   return j;
 }
 
@@ -131,8 +128,7 @@ void add_describe_command(CLI::App& app) {
   cmd->add_option("--env", *id, "Environment id (see `aerl envs`)")->required();
   cmd->add_flag("--json", *json, "Print one JSON object instead of text");
   cmd->callback([id, json] {
-    const auto env = make_env(*id);
-    const auto j = describe_json(*env);
+    const auto j = describe_json(find_env(*id));
     if (*json) {
       std::cout << j.dump(2) << '\n';
     } else {

@@ -9,6 +9,7 @@
 #include "envs/bullet/ant.h"
 #include "envs/bullet/half_cheetah.h"
 #include "envs/bullet/hopper.h"
+#include "envs/bullet/robot_env.h"
 #include "envs/bullet/swimmer.h"
 #include "envs/bullet/walker2d.h"
 #include "envs/classic/mountain_car_continuous.h"
@@ -20,6 +21,11 @@ namespace {
 template <class E>
 std::unique_ptr<Env> make() {
   return std::make_unique<E>();
+}
+
+template <class R>
+std::unique_ptr<RobotEnv> make_robot() {
+  return std::make_unique<R>();
 }
 
 template <class P>
@@ -41,11 +47,14 @@ const std::array kEntries = {
              &make_policy<BipedalWalkerHeuristic>},
     EnvEntry{"BipedalWalkerHardcore-v3", &BipedalWalker::make_hardcore_spec,
              &make_bipedal_walker_hardcore, &make_policy<BipedalWalkerHeuristic>},
-    EnvEntry{"HalfCheetahBulletEnv-v0", &HalfCheetah::make_spec, &make<HalfCheetah>},
-    EnvEntry{"HopperBulletEnv-v0", &Hopper::make_spec, &make<Hopper>},
-    EnvEntry{"Walker2DBulletEnv-v0", &Walker2D::make_spec, &make<Walker2D>},
-    EnvEntry{"AntBulletEnv-v0", &Ant::make_spec, &make<Ant>},
-    EnvEntry{"SwimmerBulletEnv-v0", &Swimmer::make_spec, &make<Swimmer>},
+    EnvEntry{"HalfCheetahBulletEnv-v0", &HalfCheetah::make_spec, &make<HalfCheetah>, nullptr,
+             &make_robot<HalfCheetah>},
+    EnvEntry{"HopperBulletEnv-v0", &Hopper::make_spec, &make<Hopper>, nullptr, &make_robot<Hopper>},
+    EnvEntry{"Walker2DBulletEnv-v0", &Walker2D::make_spec, &make<Walker2D>, nullptr,
+             &make_robot<Walker2D>},
+    EnvEntry{"AntBulletEnv-v0", &Ant::make_spec, &make<Ant>, nullptr, &make_robot<Ant>},
+    EnvEntry{"SwimmerBulletEnv-v0", &Swimmer::make_spec, &make<Swimmer>, nullptr,
+             &make_robot<Swimmer>},
 };
 
 std::string known_ids() {
@@ -75,9 +84,9 @@ std::unique_ptr<Policy> make_heuristic(std::string_view id) {
     for (const auto& e : kEntries) {
       if (e.heuristic != nullptr) with += (with.empty() ? "" : ", ") + e.id;
     }
-    throw std::invalid_argument("environment '" + entry.id + "' has no heuristic controller" +
-                                (with.empty() ? std::string(" (no environment has one yet)")
-                                              : "; envs with one: " + with));
+    throw std::invalid_argument(
+        "environment '" + entry.id + "' has no heuristic controller" +
+        (with.empty() ? std::string(" (no environment has one yet)") : "; envs with one: " + with));
   }
   return entry.heuristic();
 }

@@ -12,12 +12,16 @@
 
 namespace aerl {
 
+class RobotEnv;  // envs/bullet/robot_env.h
+
 /// One registered environment.
 struct EnvEntry {
-  std::string id;                                  ///< Registry id.
-  std::shared_ptr<const EnvSpec> (*spec)();        ///< Its spec, without building the env.
-  std::unique_ptr<Env> (*make)();                  ///< Builds a fresh instance.
+  std::string id;                                    ///< Registry id.
+  std::shared_ptr<const EnvSpec> (*spec)();          ///< Its spec, without building the env.
+  std::unique_ptr<Env> (*make)();                    ///< Builds a fresh instance.
   std::unique_ptr<Policy> (*heuristic)() = nullptr;  ///< Its reference controller, if it has one.
+  /// For a Bullet robot: builds a fresh instance as a RobotEnv (its world, joints and gears).
+  std::unique_ptr<RobotEnv> (*make_robot)() = nullptr;
 };
 
 /// Every registered environment, in the order `aerl envs` lists them.

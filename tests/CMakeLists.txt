@@ -1,21 +1,25 @@
 # GoogleTest programs, one per module, mirroring the source tree.
 include(GoogleTest)
 
-# aerl_add_test(NAME SOURCES ... LIBS ... [LABELS ...]): a test program whose tests ctest
-# discovers at run time; LABELS (e.g. learning) let the default test command leave them out.
+# aerl_add_test(NAME SOURCES ... LIBS ... LABELS ...): a test program whose tests ctest
+# discovers at run time, with the README's labels (unit, cli, learning, slow); the default test
+# command leaves `slow` out. Learning tests may take up to 30 minutes each.
 function(aerl_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT T_LABELS)
+    message(FATAL_ERROR "aerl_add_test(${name}): give it LABELS (see the README's table)")
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
-  if(T_LABELS)
-    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 1800)
-    # The labels are set once the tests are discovered: gtest_discover_tests would split a list.
-    set(script "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
-    file(WRITE "${script}" "set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\n")
-    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
-  else()
-    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+  set(timeout 300)
+  if("learning" IN_LIST T_LABELS)
+    set(timeout 1800)
   endif()
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT ${timeout})
+  # The labels are set once the tests are discovered: gtest_discover_tests would split a list.
+  set(script "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+  file(WRITE "${script}" "set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
 endfunction()
 
 aerl_add_test(core_test
@@ -23,32 +27,32 @@ aerl_add_test(core_test
           core/early_termination_test.cc core/env_test.cc core/mlp_policy_test.cc core/policy_test.cc
           core/population_test.cc core/replay_buffer_test.cc core/rng_test.cc core/rollout_test.cc
           core/run_log_test.cc core/spaces_test.cc
-  LIBS aerl_core)
+  LIBS aerl_core LABELS unit)
 # Apart, because it replaces the global operator new to count allocations.
-aerl_add_test(mlp_test SOURCES core/mlp_test.cc LIBS aerl_core)
+aerl_add_test(mlp_test SOURCES core/mlp_test.cc LIBS aerl_core LABELS unit)
 aerl_add_test(envs_test
   SOURCES envs/classic/mountain_car_continuous_test.cc envs/classic/pendulum_test.cc
           envs/registry_test.cc
-  LIBS aerl_envs)
+  LIBS aerl_envs LABELS unit)
 aerl_add_test(algos_test
   SOURCES algos/actor_critic_test.cc algos/aerl_test.cc algos/presets_test.cc
-  LIBS aerl_run)
+  LIBS aerl_run LABELS unit)
 aerl_add_test(run_test
   SOURCES run/experiment_test.cc run/run_dir_test.cc run/trainer_test.cc run/training_test.cc
-  LIBS aerl_run)
+  LIBS aerl_run LABELS unit)
 aerl_add_test(learning_test SOURCES algos/learning_test.cc LIBS aerl_run LABELS learning)
 aerl_add_test(sparse_reward_test SOURCES algos/sparse_reward_test.cc LIBS aerl_run LABELS learning slow)
-aerl_add_test(cli_test SOURCES cli/cli_test.cc LIBS aerl_core nlohmann_json::nlohmann_json)
+aerl_add_test(cli_test SOURCES cli/cli_test.cc LIBS aerl_core nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(cli_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>")
 add_dependencies(cli_test aerl)
 aerl_add_test(box2d_test
   SOURCES envs/box2d/bipedal_walker_sim_test.cc envs/box2d/bipedal_walker_test.cc
           envs/box2d/heuristics_test.cc envs/box2d/lunar_lander_sim_test.cc
           envs/box2d/lunar_lander_test.cc
-  LIBS aerl_envs)
+  LIBS aerl_envs LABELS unit)
 aerl_add_test(bullet_test
   SOURCES envs/bullet/mjcf_loader_test.cc envs/bullet/multibody_world_test.cc
           envs/bullet/locomotion_task_test.cc envs/bullet/hopper_test.cc envs/bullet/walker2d_test.cc
           envs/bullet/half_cheetah_test.cc envs/bullet/fluid_drag_test.cc envs/bullet/ant_test.cc
           envs/bullet/swimmer_test.cc
-  LIBS aerl_envs)
+  LIBS aerl_envs LABELS unit)

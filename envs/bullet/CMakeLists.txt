@@ -1,5 +1,6 @@
-# Bullet locomotion: the MJCF-subset loader, the multibody world, the locomotion task and robots.
-target_sources(aerl_envs PRIVATE
+# Bullet locomotion: the MJCF-subset loader, the multibody world, the robot face, the locomotion
+# task and the robots.
+add_library(aerl_envs_bullet
   ant.cc
   fluid_drag.cc
   half_cheetah.cc
@@ -7,8 +8,8 @@ target_sources(aerl_envs PRIVATE
   locomotion_task.cc
   mjcf_loader.cc
   multibody_world.cc
+  robot_env.cc
   swimmer.cc
   walker2d.cc
 )
-target_link_libraries(aerl_envs PUBLIC aerl::bullet tinyxml2::tinyxml2)
-target_compile_definitions(aerl_envs PRIVATE AERL_MODELS_DIR="${PROJECT_SOURCE_DIR}/data/models")
+target_link_libraries(aerl_envs_bullet PUBLIC aerl_core aerl::bullet PRIVATE tinyxml2::tinyxml2)

@@ -39,58 +39,49 @@ std::shared_ptr<const EnvSpec> LocomotionEnv::make_spec(std::string id, std::siz
 }
 
 LocomotionEnv::LocomotionEnv(std::shared_ptr<const EnvSpec> spec, WalkerConfig config)
-    : Env(std::move(spec)), config_(std::move(config)) {
-  const std::string& file = config_.model_file;
-  const std::string path = file.starts_with('/') ? file : mjcf::models_dir() + "/" + file;
-  auto model = std::make_shared<const mjcf::Model>(mjcf::load_file(path));
-  world_ = std::make_unique<MultibodyWorld>(model, config_.world);
-  const std::string& source = model->source;
-  torso_ = model->body_index(config_.torso);
+    : RobotEnv(std::move(spec), config.model_file, config.world), config_(std::move(config)) {
+  const mjcf::Model& model = world().model();
+  const std::string& source = model.source;
+  torso_ = model.body_index(config_.torso);
 
   // The model's motors must be the robot's joints, in order, with gear = power · power_coef.
-  if (model->motors.size() != config_.joints.size()) {
-    throw mjcf::ModelError(source + ": " + std::to_string(model->motors.size()) +
+  if (model.motors.size() != config_.joints.size()) {
+    throw mjcf::ModelError(source + ": " + std::to_string(model.motors.size()) +
                            " motors, expected " + std::to_string(config_.joints.size()));
   }
   for (std::size_t k = 0; k < config_.joints.size(); ++k) {
     const auto& [name, coef] = config_.joints[k];
-    const mjcf::Motor& motor = model->motors[k];
+    const mjcf::Motor& motor = model.motors[k];
     const double gear = config_.power * coef;
     if (motor.joint != name || std::abs(motor.gear - gear) > 1e-9 * gear) {
       throw mjcf::ModelError(source + ": motor " + std::to_string(k) + " drives '" + motor.joint +
                              "' with gear " + std::to_string(motor.gear) + ", expected '" + name +
                              "' with gear " + std::to_string(gear) + " (power × power_coef)");
     }
-    const int j = world_->joint_index(name);
-    if (!world_->joints()[j].limited)
+    const int j = add_motor(motor);
+    if (!world().joints()[j].limited)
       throw mjcf::ModelError(source + ": actuated joint '" + name + "' needs a range");
-    joints_.push_back(j);
-    gears_.push_back(motor.gear);
-    ctrl_low_.push_back(motor.ctrl_low);
-    ctrl_high_.push_back(motor.ctrl_high);
   }
-  for (const std::string& foot : config_.feet) feet_.push_back(model->body_index(foot));
-  torques_.assign(world_->joints().size(), 0.0);
+  for (const std::string& foot : config_.feet) feet_.push_back(model.body_index(foot));
   feet_contact_.assign(feet_.size(), 0.0f);
-  joint_speeds_.assign(joints_.size(), 0.0f);
+  joint_speeds_.assign(config_.joints.size(), 0.0f);
 }
 
-LocomotionEnv::~LocomotionEnv() = default;
-
 bool LocomotionEnv::observe(std::span<float> observation) {
-  const MultibodyWorld& w = *world_;
+  const MultibodyWorld& w = world();
   bool sane = true;
   auto check = [&sane](double x, double bound) {
     sane = sane && std::isfinite(x) && std::abs(x) <= bound;
   };
 
   // Joints: position scaled to [-1, 1] between the limits, 0.1 × speed (float32, as PyBullet).
-  const std::size_t n = joints_.size();
+  const int n = actuated_joints();
   joints_at_limit_ = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const JointInfo& joint = w.joints()[joints_[k]];
-    const double q = w.joint_position(joints_[k]);
-    const double qdot = w.joint_velocity(joints_[k]);
+  for (int k = 0; k < n; ++k) {
+    const int j = actuated_joint(k);
+    const JointInfo& joint = w.joints()[j];
+    const double q = w.joint_position(j);
+    const double qdot = w.joint_velocity(j);
     check(q, kMaxDistance);
     check(qdot, kMaxSpeed);
     const double mid = 0.5 * (joint.lower + joint.upper);
@@ -150,35 +141,33 @@ bool LocomotionEnv::observe(std::span<float> observation) {
 
 void LocomotionEnv::do_reset(std::uint64_t seed, std::span<float> observation) {
   Rng rng(seed);
-  world_->reset();
-  for (const int j : joints_) world_->set_joint_state(j, rng.uniform(-0.1, 0.1), 0.0);
+  MultibodyWorld& w = world();
+  w.reset();
+  for (int k = 0; k < actuated_joints(); ++k)
+    w.set_joint_state(actuated_joint(k), rng.uniform(-0.1, 0.1), 0.0);
   std::fill(feet_contact_.begin(), feet_contact_.end(), 0.0f);
-  initial_z_ = world_->com_transform(torso_).getOrigin().z();
+  initial_z_ = w.com_transform(torso_).getOrigin().z();
   observe(observation);
-  potential_ = -distance_ / world_->settings().control_dt;
+  potential_ = -distance_ / w.settings().control_dt;
   terms_ = {};
 }
 
 Env::TaskStep LocomotionEnv::do_step(std::span<const float> action, std::span<float> observation) {
-  const std::size_t n = joints_.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    torques_[joints_[k]] =
-        gears_[k] * std::clamp(static_cast<double>(action[k]), ctrl_low_[k], ctrl_high_[k]);
-  }
-  world_->step(torques_);
+  drive(action);
   if (!observe(observation)) return {0.0, false};
 
   // As PyBullet: alive from the clipped observation's height and the pitch, before the contacts
   // update.
   const double alive = alive_bonus(observation[0] + initial_z_, pitch_);
   const double potential_old = potential_;
-  potential_ = -distance_ / world_->settings().control_dt;
+  potential_ = -distance_ / world().settings().control_dt;
   const double progress = potential_ - potential_old;
   for (std::size_t f = 0; f < feet_.size(); ++f)
-    feet_contact_[f] = world_->touches_ground(feet_[f]) ? 1.0f : 0.0f;
+    feet_contact_[f] = world().touches_ground(feet_[f]) ? 1.0f : 0.0f;
 
+  const int n = actuated_joints();
   double power = 0.0, squares = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
+  for (int k = 0; k < n; ++k) {
     power += std::abs(static_cast<double>(action[k]) * joint_speeds_[k]);
     squares += static_cast<double>(action[k]) * action[k];
   }

@@ -10,12 +10,13 @@
 
 #include "core/env.h"
 #include "envs/bullet/multibody_world.h"
+#include "envs/bullet/robot_env.h"
 
 namespace aerl {
 
 /// The robot-specific numbers of a WalkerBase robot.
 struct WalkerConfig {
-  std::string model_file;  ///< File name under mjcf::models_dir(), or an absolute path.
+  std::string model_file;  ///< A file name under data/models, or an absolute path.
   std::string torso;       ///< Body whose pose gives height, orientation and velocity.
   double power = 0.0;      ///< PyBullet's `power`: torque = power · power_coef · clip(a, -1, 1).
   /// Actuated joints in action order, with PyBullet's power_coef of each.
@@ -26,7 +27,8 @@ struct WalkerConfig {
   WorldSettings world;
 };
 
-/// A PyBullet locomotion task on a MultibodyWorld.
+/// A PyBullet locomotion task on a Bullet robot (RobotEnv), whose torque scales are
+/// power · power_coef.
 ///
 /// Observation (8 + 2·joints + feet, float32, clipped to ±5): torso height above its height at
 /// reset; sin and cos of the heading error to the target (1000, 0); 0.3 × the torso's COM velocity
@@ -41,18 +43,8 @@ struct WalkerConfig {
 /// A state that is not finite or beyond 1e4 m or 1e3 m/s (rad/s) gives a NaN observation, which
 /// the framework truncates with Truncation::non_finite; such steps are counted (bad_states()).
 /// (Bullet itself clamps every joint and base velocity coordinate to ±100.)
-class LocomotionEnv : public Env {
+class LocomotionEnv : public RobotEnv {
  public:
-  ~LocomotionEnv() override;
-
-  /// The world (model, links, joints).
-  [[nodiscard]] const MultibodyWorld& world() const { return *world_; }
-  /// The world, to set a state directly (tests, tools); the next step starts from it.
-  [[nodiscard]] MultibodyWorld& world() { return *world_; }
-  /// Torque per unit of action of actuated joint `k` (power · power_coef = the motor's gear).
-  [[nodiscard]] double torque_scale(int k) const { return gears_[k]; }
-  /// Index in world().joints() of actuated joint `k`.
-  [[nodiscard]] int actuated_joint(int k) const { return joints_[k]; }
   /// Steps whose state was not finite or exploded, since construction.
   [[nodiscard]] long bad_states() const { return bad_states_; }
   /// The current reward terms of the last step: alive, progress, electricity, joints_at_limit.
@@ -68,7 +60,8 @@ class LocomotionEnv : public Env {
 
   /// PyBullet's alive_bonus(z, pitch): +1 while alive, -1 otherwise.
   [[nodiscard]] virtual double alive_bonus(double z, double pitch) const = 0;
-  /// The planar walkers' rule (PyBullet's Hopper and Walker2D): alive while z > 0.8 and |pitch| < 1.
+  /// The planar walkers' rule (PyBullet's Hopper and Walker2D): alive while z > 0.8 and
+  /// |pitch| < 1.
   [[nodiscard]] static double upright_alive_bonus(double z, double pitch) {
     return z > 0.8 && std::abs(pitch) < 1.0 ? 1.0 : -1.0;
   }
@@ -85,13 +78,8 @@ class LocomotionEnv : public Env {
   bool observe(std::span<float> observation);
 
   WalkerConfig config_;
-  std::unique_ptr<MultibodyWorld> world_;
   int torso_ = 0;
-  std::vector<int> joints_;  // actuated joint indices in world().joints()
-  std::vector<double> gears_;
-  std::vector<double> ctrl_low_, ctrl_high_;
-  std::vector<int> feet_;        // body indices
-  std::vector<double> torques_;  // per world joint
+  std::vector<int> feet_;  // body indices
   std::vector<float> feet_contact_;
   std::vector<float> joint_speeds_;  // 0.1·q̇ of the last observation
   int joints_at_limit_ = 0;

@@ -398,20 +398,7 @@ class Parser {
         fail(e->GetLineNum(), std::string("unknown default class '") + c + "'");
       cls = c;
     }
-    const int index = static_cast<int>(model_.bodies.size());
-    model_.bodies.emplace_back();
-    {
-      Body& b = model_.bodies.back();
-      b.line = e->GetLineNum();
-      b.parent = parent;
-      b.name = e->Attribute("name") ? e->Attribute("name") : "body" + std::to_string(index);
-      for (const Body& other : model_.bodies) {
-        if (&other != &b && other.name == b.name)
-          fail(b.line, "second body named '" + b.name + "'");
-      }
-      if (const char* p = e->Attribute("pos")) b.frame.setOrigin(vec3({p, b.line}, "pos"));
-      b.frame.setRotation(orientation(e, cls, false));
-    }
+    const int index = add_body(e, parent, cls);
 
     bool inertial_seen = false;
     bool mass_given = false;
@@ -426,48 +413,10 @@ class Parser {
         // (fromto) or back to the body origin.
         if (!inertial_seen) b.com = g.from_to ? g.frame.getOrigin() : btVector3(0, 0, 0);
       } else if (n == "joint") {
-        check_attributes(c);
-        const std::string jcls = class_of(c, cls);
-        const Value type = value(c, jcls, "type");
-        if (type.text && std::string_view(type.text) == "free") {
-          if (parent != -1)
-            fail(c->GetLineNum(), "a free joint is only allowed on a child of the world");
-          if (!b.joints.empty() || b.free)
-            fail(c->GetLineNum(), "a free joint must be the body's only joint");
-          for (const tinyxml2::XMLAttribute* a = c->FirstAttribute(); a; a = a->Next()) {
-            const std::string_view an = a->Name();
-            if (an != "name" && an != "type")
-              fail(c->GetLineNum(),
-                   "unsupported attribute '" + std::string(an) + "' of a free joint");
-          }
-          b.free = true;
-        } else {
-          if (b.free) fail(c->GetLineNum(), "a free joint must be the body's only joint");
-          b.joints.push_back(parse_joint(c, jcls));
-          if (b.joints.back().name.empty()) {
-            b.joints.back().name = b.name + "_joint" + std::to_string(b.joints.size() - 1);
-          }
-        }
+        parse_body_joint(c, cls, b);
       } else if (n == "inertial") {
-        check_attributes(c);
-        if (inertial_seen) fail(c->GetLineNum(), "second <inertial> in a body");
+        mass_given = parse_inertial(c, inertial_seen, b);
         inertial_seen = true;
-        if (const char* p = c->Attribute("pos")) b.com = vec3({p, c->GetLineNum()}, "pos");
-        if (const char* m = c->Attribute("mass")) {
-          b.mass = numbers({m, c->GetLineNum()}, "mass", 1, 1)[0];
-          if (b.mass < 0.0) fail(c->GetLineNum(), "mass must not be negative");
-          mass_given = true;
-        }
-        if (const char* d = c->Attribute("diaginertia")) {
-          if (inertia_from_geom_)
-            fail(c->GetLineNum(), "'diaginertia' needs <compiler inertiafromgeom=\"false\">");
-          b.inertia = vec3({d, c->GetLineNum()}, "diaginertia");
-          b.has_inertia = true;
-        }
-        if (!inertia_from_geom_ && (!mass_given || !b.has_inertia)) {
-          fail(c->GetLineNum(),
-               "with inertiafromgeom=\"false\" <inertial> needs mass and diaginertia");
-        }
       } else if (n == "body") {
         children.push_back(c);
       } else if (!kIgnoredElements.contains(n)) {
@@ -483,6 +432,69 @@ class Parser {
       b.mass = 1000.0 * volume;  // PyBullet's density for every geom without explicit mass
     }
     for (const XMLElement* c : children) parse_body(c, index, cls);
+  }
+
+  // Appends the body of `e` (name, frame) with parent `parent`; returns its index.
+  int add_body(const XMLElement* e, int parent, const std::string& cls) {
+    const int index = static_cast<int>(model_.bodies.size());
+    Body& b = model_.bodies.emplace_back();
+    b.line = e->GetLineNum();
+    b.parent = parent;
+    b.name = e->Attribute("name") ? e->Attribute("name") : "body" + std::to_string(index);
+    for (const Body& other : model_.bodies) {
+      if (&other != &b && other.name == b.name) fail(b.line, "second body named '" + b.name + "'");
+    }
+    if (const char* p = e->Attribute("pos")) b.frame.setOrigin(vec3({p, b.line}, "pos"));
+    b.frame.setRotation(orientation(e, cls, false));
+    return index;
+  }
+
+  // Adds joint `c` of body `b`: a hinge or slide, or the free joint of a root body.
+  void parse_body_joint(const XMLElement* c, const std::string& cls, Body& b) const {
+    check_attributes(c);
+    const std::string jcls = class_of(c, cls);
+    const Value type = value(c, jcls, "type");
+    if (type.text && std::string_view(type.text) == "free") {
+      if (b.parent != -1)
+        fail(c->GetLineNum(), "a free joint is only allowed on a child of the world");
+      if (!b.joints.empty() || b.free)
+        fail(c->GetLineNum(), "a free joint must be the body's only joint");
+      for (const tinyxml2::XMLAttribute* a = c->FirstAttribute(); a; a = a->Next()) {
+        const std::string_view an = a->Name();
+        if (an != "name" && an != "type")
+          fail(c->GetLineNum(), "unsupported attribute '" + std::string(an) + "' of a free joint");
+      }
+      b.free = true;
+    } else {
+      if (b.free) fail(c->GetLineNum(), "a free joint must be the body's only joint");
+      b.joints.push_back(parse_joint(c, jcls));
+      if (b.joints.back().name.empty()) {
+        b.joints.back().name = b.name + "_joint" + std::to_string(b.joints.size() - 1);
+      }
+    }
+  }
+
+  // Reads <inertial> `c` into `b` (a second one is refused); returns whether it gives the mass.
+  bool parse_inertial(const XMLElement* c, bool seen_before, Body& b) const {
+    check_attributes(c);
+    if (seen_before) fail(c->GetLineNum(), "second <inertial> in a body");
+    bool mass_given = false;
+    if (const char* p = c->Attribute("pos")) b.com = vec3({p, c->GetLineNum()}, "pos");
+    if (const char* m = c->Attribute("mass")) {
+      b.mass = numbers({m, c->GetLineNum()}, "mass", 1, 1)[0];
+      if (b.mass < 0.0) fail(c->GetLineNum(), "mass must not be negative");
+      mass_given = true;
+    }
+    if (const char* d = c->Attribute("diaginertia")) {
+      if (inertia_from_geom_)
+        fail(c->GetLineNum(), "'diaginertia' needs <compiler inertiafromgeom=\"false\">");
+      b.inertia = vec3({d, c->GetLineNum()}, "diaginertia");
+      b.has_inertia = true;
+    }
+    if (!inertia_from_geom_ && (!mass_given || !b.has_inertia)) {
+      fail(c->GetLineNum(), "with inertiafromgeom=\"false\" <inertial> needs mass and diaginertia");
+    }
+    return mass_given;
   }
 
   void parse_actuator(const XMLElement* e) {
@@ -602,7 +614,5 @@ Model load_file(const std::string& path) {
   text << in.rdbuf();
   return parse(text.str(), path);
 }
-
-std::string models_dir() { return AERL_MODELS_DIR; }
 
 }  // namespace aerl::mjcf

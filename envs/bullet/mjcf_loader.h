@@ -126,7 +126,4 @@ Model parse(std::string_view xml, const std::string& source);
 /// Reads and parses the file at `path`. Throws ModelError (also when it cannot be read).
 Model load_file(const std::string& path);
 
-/// The directory of the suite's model files (data/models).
-std::string models_dir();
-
 }  // namespace aerl::mjcf

@@ -62,14 +62,76 @@ std::string describe_geom(const mjcf::Geom& g) {
 // The Bullet shape of a geom in its own frame, z along a capsule's or cylinder's axis.
 std::unique_ptr<btCollisionShape> primitive_shape(const mjcf::Geom& g) {
   switch (g.type) {
-    case mjcf::GeomType::plane: return std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
-    case mjcf::GeomType::sphere: return std::make_unique<btSphereShape>(g.radius);
-    case mjcf::GeomType::box: return std::make_unique<btBoxShape>(g.half_extents);
-    case mjcf::GeomType::capsule: return std::make_unique<btCapsuleShapeZ>(g.radius, 2 * g.half_length);
+    case mjcf::GeomType::plane:
+      return std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
+    case mjcf::GeomType::sphere:
+      return std::make_unique<btSphereShape>(g.radius);
+    case mjcf::GeomType::box:
+      return std::make_unique<btBoxShape>(g.half_extents);
+    case mjcf::GeomType::capsule:
+      return std::make_unique<btCapsuleShapeZ>(g.radius, 2 * g.half_length);
     case mjcf::GeomType::cylinder:
       return std::make_unique<btCylinderShapeZ>(btVector3(g.radius, g.radius, g.half_length));
   }
   return nullptr;
+}
+
+/// The Bullet shape of body geom `g` in its body's compound (null for a plane: the loader keeps
+/// planes in the world body); a shape it holds inside goes to `owned`.
+std::unique_ptr<btCollisionShape> body_geom_shape(
+    const mjcf::Geom& g, std::vector<std::unique_ptr<btCollisionShape>>& owned) {
+  if (g.from_to && g.type == mjcf::GeomType::capsule) {
+    // PyBullet's segment capsule: two spheres at the ends and their hull.
+    const btVector3 ends[2] = {g.from, g.to};
+    const btScalar radii[2] = {g.radius, g.radius};
+    return std::make_unique<btMultiSphereShape>(ends, radii, 2);
+  }
+  if (g.from_to && g.type == mjcf::GeomType::cylinder) {
+    // A segment's cylinder: its z axis turned onto the segment, inside its own compound.
+    auto cylinder = primitive_shape(g);
+    auto inner = std::make_unique<btCompoundShape>();
+    inner->addChildShape(
+        btTransform(shortestArcQuat(btVector3(0, 0, 1), (g.to - g.from).normalized()),
+                    0.5 * (g.from + g.to)),
+        cylinder.get());
+    owned.push_back(std::move(cylinder));
+    return inner;
+  }
+  if (g.type == mjcf::GeomType::plane) return nullptr;
+  return primitive_shape(g);
+}
+
+/// Throws unless `model` holds exactly one robot (one child of the world body).
+void check_one_robot(const mjcf::Model& model) {
+  int roots = 0;
+  for (const auto& b : model.bodies) {
+    if (b.parent != -1) continue;
+    // One robot per world: a second child of the world is refused where it starts.
+    if (++roots == 2) {
+      throw mjcf::ModelError(model.source + ":" + std::to_string(b.line) +
+                             ": the world holds one robot: a second body in <worldbody>");
+    }
+  }
+  if (roots == 0) throw mjcf::ModelError(model.source + ":1: no body in <worldbody>");
+}
+
+/// Every body frame and COM frame of a model in the world, in the reference pose.
+struct ReferencePose {
+  std::vector<btTransform> body;  ///< Per body: its frame.
+  std::vector<btTransform> com;   ///< Per body: its COM frame (oriented as its body frame).
+};
+
+/// The reference pose of `model` (every joint at 0).
+ReferencePose reference_pose(const mjcf::Model& model) {
+  const int n = static_cast<int>(model.bodies.size());
+  ReferencePose pose{std::vector<btTransform>(n), std::vector<btTransform>(n)};
+  for (int b = 0; b < n; ++b) {
+    const auto& body = model.bodies[b];
+    pose.body[b] =
+        (body.parent >= 0 ? pose.body[body.parent] : btTransform::getIdentity()) * body.frame;
+    pose.com[b] = pose.body[b] * btTransform(btQuaternion::getIdentity(), body.com);
+  }
+  return pose;
 }
 
 }  // namespace
@@ -102,6 +164,20 @@ struct MultibodyWorld::Dynamics {
     for (auto& s : statics) world.removeCollisionObject(s.get());
   }
 
+  /// Adds a static collision object of `shape` (owned from now on) at `at`.
+  void add_static(std::unique_ptr<btCollisionShape> shape, const btTransform& at, double friction,
+                  double restitution, int group, int mask) {
+    auto object = std::make_unique<btCollisionObject>();
+    object->setCollisionShape(shape.get());
+    object->setWorldTransform(at);
+    object->setFriction(friction);
+    object->setRestitution(restitution);
+    object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    world.addCollisionObject(object.get(), group, mask);
+    static_shapes.push_back(std::move(shape));
+    statics.push_back(std::move(object));
+  }
+
   EitherWayFilter filter;
   btHashedOverlappingPairCache pairs;
   btDbvtBroadphase broadphase;
@@ -132,29 +208,15 @@ MultibodyWorld::MultibodyWorld(std::shared_ptr<const mjcf::Model> model, WorldSe
 MultibodyWorld::~MultibodyWorld() = default;
 
 void MultibodyWorld::plan(const mjcf::Model& model) {
+  check_one_robot(model);
+  const ReferencePose pose = reference_pose(model);
+  plan_shapes(model);
+  plan_links(model, pose.body, pose.com);
+  ground_contact_.assign(model.bodies.size(), 0);
+}
+
+void MultibodyWorld::plan_shapes(const mjcf::Model& model) {
   const int n = static_cast<int>(model.bodies.size());
-  int roots = 0;
-  for (const auto& b : model.bodies) {
-    if (b.parent != -1) continue;
-    // One robot per world: a second child of the world is refused where it starts.
-    if (++roots == 2) {
-      throw mjcf::ModelError(model.source + ":" + std::to_string(b.line) +
-                             ": the world holds one robot: a second body in <worldbody>");
-    }
-  }
-  if (roots == 0) throw mjcf::ModelError(model.source + ":1: no body in <worldbody>");
-
-  // Reference pose of every body frame and COM frame in the world.
-  std::vector<btTransform> body_world(n), com_world(n);
-  for (int b = 0; b < n; ++b) {
-    const auto& body = model.bodies[b];
-    body_world[b] =
-        (body.parent >= 0 ? body_world[body.parent] : btTransform::getIdentity()) * body.frame;
-    com_world[b] = body_world[b] * btTransform(btQuaternion::getIdentity(), body.com);
-  }
-
-  // Collision shapes and inertias, built as PyBullet's importer builds them: the geoms of a body
-  // in a compound placed at its COM, unwrapped when it is one geom sitting at the COM.
   body_shape_.assign(n, nullptr);
   bodies_.resize(n);
   for (int b = 0; b < n; ++b) {
@@ -162,50 +224,41 @@ void MultibodyWorld::plan(const mjcf::Model& model) {
     BodyInfo& info = bodies_[b];
     info.name = body.name;
     info.mass = body.mass;
-    if (!body.geoms.empty()) {
-      auto compound = std::make_unique<btCompoundShape>();
-      const btTransform to_com = btTransform(btQuaternion::getIdentity(), body.com).inverse();
-      for (const auto& g : body.geoms) {
-        std::unique_ptr<btCollisionShape> shape;
-        btTransform local = g.frame;
-        if (g.from_to) local = btTransform::getIdentity();
-        if (g.from_to && g.type == mjcf::GeomType::capsule) {
-          // PyBullet's segment capsule: two spheres at the ends and their hull.
-          const btVector3 ends[2] = {g.from, g.to};
-          const btScalar radii[2] = {g.radius, g.radius};
-          shape = std::make_unique<btMultiSphereShape>(ends, radii, 2);
-        } else if (g.from_to && g.type == mjcf::GeomType::cylinder) {
-          // A segment's cylinder: its z axis turned onto the segment, inside its own compound.
-          auto cylinder = primitive_shape(g);
-          auto inner = std::make_unique<btCompoundShape>();
-          inner->addChildShape(
-              btTransform(shortestArcQuat(btVector3(0, 0, 1), (g.to - g.from).normalized()), 0.5 * (g.from + g.to)),
-              cylinder.get());
-          shapes_.push_back(std::move(cylinder));
-          shape = std::move(inner);
-        } else if (g.type != mjcf::GeomType::plane) {  // the loader keeps planes in the world body
-          shape = primitive_shape(g);
-        }
-        compound->addChildShape(to_com * local, shape.get());
-        shapes_.push_back(std::move(shape));
-        info.shape += (info.shape.empty() ? "" : " + ") + describe_geom(g);
-      }
-      btCollisionShape* link_shape = compound.get();
-      if (compound->getNumChildShapes() == 1 &&
-          compound->getChildTransform(0) == btTransform::getIdentity()) {
-        link_shape = compound->getChildShape(0);
-      }
-      body_shape_[b] = link_shape;
-      shapes_.push_back(std::move(compound));
-    }
+    if (!body.geoms.empty()) body_shape_[b] = plan_body_shape(body, info.shape);
     if (body.has_inertia) {
       info.inertia = body.inertia;
     } else if (body_shape_[b] != nullptr && body.mass > 0.0) {
       body_shape_[b]->calculateLocalInertia(body.mass, info.inertia);
     }
   }
+}
 
-  // The link tree.
+btCollisionShape* MultibodyWorld::plan_body_shape(const mjcf::Body& body,
+                                                  std::string& description) {
+  // As PyBullet's importer: the geoms in a compound placed at the COM, unwrapped when it is one
+  // geom sitting at the COM.
+  auto compound = std::make_unique<btCompoundShape>();
+  const btTransform to_com = btTransform(btQuaternion::getIdentity(), body.com).inverse();
+  for (const auto& g : body.geoms) {
+    std::unique_ptr<btCollisionShape> shape = body_geom_shape(g, shapes_);
+    const btTransform local = g.from_to ? btTransform::getIdentity() : g.frame;
+    compound->addChildShape(to_com * local, shape.get());
+    shapes_.push_back(std::move(shape));
+    description += (description.empty() ? "" : " + ") + describe_geom(g);
+  }
+  btCollisionShape* link_shape = compound.get();
+  if (compound->getNumChildShapes() == 1 &&
+      compound->getChildTransform(0) == btTransform::getIdentity()) {
+    link_shape = compound->getChildShape(0);
+  }
+  shapes_.push_back(std::move(compound));
+  return link_shape;
+}
+
+void MultibodyWorld::plan_links(const mjcf::Model& model,
+                                const std::vector<btTransform>& body_world,
+                                const std::vector<btTransform>& com_world) {
+  const int n = static_cast<int>(model.bodies.size());
   links_.clear();
   joints_.clear();
   joint_pivot_local_.clear();
@@ -229,54 +282,57 @@ void MultibodyWorld::plan(const mjcf::Model& model) {
   for (int b = 0; b < n; ++b) {
     const auto& body = model.bodies[b];
     if (body_link[b] == -1) continue;
-    int parent = body.parent >= 0 ? body_link[body.parent] : -1;
-    auto add_link = [&](LinkPlan link, const btVector3& pivot_world) {
-      const LinkPlan& up = links_[parent + 1];
-      const btQuaternion q_parent = up.com_world.getRotation();
-      const btQuaternion q_this = link.com_world.getRotation();
-      link.parent = parent;
-      link.rot_parent_to_this = q_this.inverse() * q_parent;
-      link.parent_com_to_pivot =
-          quatRotate(q_parent.inverse(), pivot_world - up.com_world.getOrigin());
-      link.pivot_to_com = quatRotate(q_this.inverse(), link.com_world.getOrigin() - pivot_world);
-      links_.push_back(link);
-      parent = static_cast<int>(links_.size()) - 2;
-    };
-    if (body.joints.empty()) {
-      LinkPlan link;
-      link.kind = LinkPlan::Kind::fixed;
+    const int parent = body.parent >= 0 ? body_link[body.parent] : -1;
+    body_link[b] = plan_body_links(body, b, parent, body_world[b], com_world[b]);
+  }
+  for (int b = 0; b < n; ++b) bodies_[b].link = body_link[b];
+}
+
+int MultibodyWorld::plan_body_links(const mjcf::Body& body, int b, int parent,
+                                    const btTransform& body_world, const btTransform& com_world) {
+  if (body.joints.empty()) {
+    LinkPlan link;
+    link.kind = LinkPlan::Kind::fixed;
+    link.body = b;
+    link.mass = body.mass;
+    link.inertia = bodies_[b].inertia;
+    link.com_world = com_world;
+    parent = add_link(link, parent, body_world.getOrigin());
+  }
+  for (std::size_t j = 0; j < body.joints.size(); ++j) {
+    const auto& joint = body.joints[j];
+    const bool last = j + 1 == body.joints.size();
+    const btVector3 pivot = body_world * joint.pos;
+    LinkPlan link;
+    link.kind =
+        joint.type == mjcf::JointType::hinge ? LinkPlan::Kind::revolute : LinkPlan::Kind::prismatic;
+    if (last) {
       link.body = b;
       link.mass = body.mass;
       link.inertia = bodies_[b].inertia;
-      link.com_world = com_world[b];
-      add_link(link, body_world[b].getOrigin());
+      link.com_world = com_world;
+    } else {
+      link.com_world = btTransform(body_world.getRotation(), pivot);
     }
-    for (std::size_t j = 0; j < body.joints.size(); ++j) {
-      const auto& joint = body.joints[j];
-      const bool last = j + 1 == body.joints.size();
-      const btVector3 pivot = body_world[b] * joint.pos;
-      LinkPlan link;
-      link.kind = joint.type == mjcf::JointType::hinge ? LinkPlan::Kind::revolute
-                                                       : LinkPlan::Kind::prismatic;
-      if (last) {
-        link.body = b;
-        link.mass = body.mass;
-        link.inertia = bodies_[b].inertia;
-        link.com_world = com_world[b];
-      } else {
-        link.com_world = btTransform(body_world[b].getRotation(), pivot);
-      }
-      link.axis = quatRotate(link.com_world.getRotation().inverse(),
-                             quatRotate(body_world[b].getRotation(), joint.axis));
-      add_link(link, pivot);
-      joints_.push_back(
-          {joint.name, joint.type, b, parent, joint.limited, joint.lower, joint.upper});
-      joint_pivot_local_.push_back(-links_.back().pivot_to_com);
-    }
-    body_link[b] = parent;
+    link.axis = quatRotate(link.com_world.getRotation().inverse(),
+                           quatRotate(body_world.getRotation(), joint.axis));
+    parent = add_link(link, parent, pivot);
+    joints_.push_back({joint.name, joint.type, b, parent, joint.limited, joint.lower, joint.upper});
+    joint_pivot_local_.push_back(-links_.back().pivot_to_com);
   }
-  for (int b = 0; b < n; ++b) bodies_[b].link = body_link[b];
-  ground_contact_.assign(n, 0);
+  return parent;
+}
+
+int MultibodyWorld::add_link(LinkPlan link, int parent, const btVector3& pivot_world) {
+  const LinkPlan& up = links_[parent + 1];
+  const btQuaternion q_parent = up.com_world.getRotation();
+  const btQuaternion q_this = link.com_world.getRotation();
+  link.parent = parent;
+  link.rot_parent_to_this = q_this.inverse() * q_parent;
+  link.parent_com_to_pivot = quatRotate(q_parent.inverse(), pivot_world - up.com_world.getOrigin());
+  link.pivot_to_com = quatRotate(q_this.inverse(), link.com_world.getOrigin() - pivot_world);
+  links_.push_back(link);
+  return static_cast<int>(links_.size()) - 2;
 }
 
 int MultibodyWorld::joint_index(const std::string& name) const {
@@ -289,6 +345,18 @@ int MultibodyWorld::joint_index(const std::string& name) const {
 void MultibodyWorld::reset() {
   dynamics_.reset();
   dynamics_ = std::make_unique<Dynamics>(&engine_->dispatcher, &engine_->config);
+  configure_world();
+  add_static_world();
+  add_multibody();
+  add_colliders();
+  add_joint_limits();
+  Dynamics& d = *dynamics_;
+  d.body->forwardKinematics(d.scratch_q, d.scratch_m);
+  d.body->updateCollisionObjectWorldTransforms(d.scratch_q, d.scratch_m);
+  ground_contact_.assign(bodies_.size(), 0);
+}
+
+void MultibodyWorld::configure_world() {
   Dynamics& d = *dynamics_;
   btMultiBodyDynamicsWorld& world = d.world;
   d.broadphase.setVelocityPrediction(0);
@@ -305,36 +373,28 @@ void MultibodyWorld::reset() {
   solver.m_leastSquaresResidualThreshold = 1e-7;
   world.getDispatchInfo().m_deterministicOverlappingPairs = true;
   world.setInternalTickCallback(&MultibodyWorld::before_substep, this, true);
+}
 
-  // Static world: the ground plane and the model's world geoms.
-  auto add_static = [&](std::unique_ptr<btCollisionShape> shape, const btTransform& at,
-                        double friction, double restitution, int group, int mask) {
-    auto object = std::make_unique<btCollisionObject>();
-    object->setCollisionShape(shape.get());
-    object->setWorldTransform(at);
-    object->setFriction(friction);
-    object->setRestitution(restitution);
-    object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
-    world.addCollisionObject(object.get(), group, mask);
-    d.static_shapes.push_back(std::move(shape));
-    d.statics.push_back(std::move(object));
-  };
+void MultibodyWorld::add_static_world() {
+  Dynamics& d = *dynamics_;
   const int static_group = btBroadphaseProxy::StaticFilter;
   const int static_mask = btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter;
   if (settings_.ground) {
-    add_static(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0),
-               btTransform::getIdentity(), settings_.ground_friction, settings_.ground_restitution,
-               static_group, static_mask);
+    d.add_static(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0),
+                 btTransform::getIdentity(), settings_.ground_friction,
+                 settings_.ground_restitution, static_group, static_mask);
   }
   for (const auto& g : model_->world_geoms) {
     std::unique_ptr<btCollisionShape> shape = primitive_shape(g);
     btTransform at = g.frame;
     if (g.from_to)
       at.setRotation(shortestArcQuat(btVector3(0, 0, 1), (g.to - g.from).normalized()));
-    add_static(std::move(shape), at, g.friction, 0.0, g.contype, g.conaffinity);
+    d.add_static(std::move(shape), at, g.friction, 0.0, g.contype, g.conaffinity);
   }
+}
 
-  // The multibody, link by link.
+void MultibodyWorld::add_multibody() {
+  Dynamics& d = *dynamics_;
   const LinkPlan& base = links_[0];
   const int n_links = static_cast<int>(links_.size()) - 1;
   d.body = std::make_unique<btMultiBody>(n_links, base.mass, base.inertia,
@@ -365,9 +425,13 @@ void MultibodyWorld::reset() {
   }
   mb.finalizeMultiDof();
   mb.setHasSelfCollision(true);
-  world.addMultiBody(&mb);
+  d.world.addMultiBody(&mb);
+}
 
-  // One collider per body with geoms; friction, group and mask of its last geom.
+void MultibodyWorld::add_colliders() {
+  Dynamics& d = *dynamics_;
+  btMultiBody& mb = *d.body;
+  const bool fixed_base = links_[0].kind == LinkPlan::Kind::fixed_base;
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     if (body_shape_[b] == nullptr) continue;
     const int link = bodies_[b].link;
@@ -376,11 +440,10 @@ void MultibodyWorld::reset() {
     collider->setCollisionShape(body_shape_[b]);
     collider->setFriction(last.friction);
     collider->setRestitution(0.0);
-    const bool is_static = link == -1 && base.kind == LinkPlan::Kind::fixed_base;
-    if (is_static)
+    if (link == -1 && fixed_base)
       collider->setCollisionFlags(collider->getCollisionFlags() |
                                   btCollisionObject::CF_STATIC_OBJECT);
-    world.addCollisionObject(collider.get(), last.contype, last.conaffinity);
+    d.world.addCollisionObject(collider.get(), last.contype, last.conaffinity);
     if (link == -1) {
       mb.setBaseCollider(collider.get());
     } else {
@@ -388,15 +451,17 @@ void MultibodyWorld::reset() {
     }
     d.colliders.push_back(std::move(collider));
   }
+}
+
+void MultibodyWorld::add_joint_limits() {
+  Dynamics& d = *dynamics_;
   for (const JointInfo& j : joints_) {
     if (!j.limited) continue;
-    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(&mb, j.link, j.lower, j.upper);
-    world.addMultiBodyConstraint(limit.get());
+    auto limit =
+        std::make_unique<btMultiBodyJointLimitConstraint>(d.body.get(), j.link, j.lower, j.upper);
+    d.world.addMultiBodyConstraint(limit.get());
     d.limits.push_back(std::move(limit));
   }
-  mb.forwardKinematics(d.scratch_q, d.scratch_m);
-  mb.updateCollisionObjectWorldTransforms(d.scratch_q, d.scratch_m);
-  ground_contact_.assign(bodies_.size(), 0);
 }
 
 void MultibodyWorld::set_joint_state(int j, double q, double qdot) {

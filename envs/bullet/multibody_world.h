@@ -124,8 +124,35 @@ class MultibodyWorld {
   struct CollisionEngine;
   struct Dynamics;
 
+  /// Plans the robot of `model` once: shapes, inertias and the link tree.
   void plan(const mjcf::Model& model);
+  /// Builds every body's collision shape and inertia (bodies_, body_shape_, shapes_).
+  void plan_shapes(const mjcf::Model& model);
+  /// The collision shape of `body`'s geoms at its COM; appends them in words to `description`.
+  btCollisionShape* plan_body_shape(const mjcf::Body& body, std::string& description);
+  /// Plans the base and every link, joint and joint pivot from the bodies' reference frames.
+  void plan_links(const mjcf::Model& model, const std::vector<btTransform>& body_world,
+                  const std::vector<btTransform>& com_world);
+  /// Plans body `b`'s links below link `parent` (one per joint, or one fixed); returns its link.
+  int plan_body_links(const mjcf::Body& body, int b, int parent, const btTransform& body_world,
+                      const btTransform& com_world);
+  /// Appends `link`, jointed to link `parent` at `pivot_world`; returns its btMultiBody index.
+  int add_link(LinkPlan link, int parent, const btVector3& pivot_world);
+
+  /// Sets gravity, PyBullet's solver settings and the substep callback of a fresh dynamics world.
+  void configure_world();
+  /// Adds the ground plane and the model's world geoms as static objects.
+  void add_static_world();
+  /// Builds the btMultiBody from the link plan and adds it to the world.
+  void add_multibody();
+  /// Adds one collider per body with geoms (friction, group and mask of its last geom).
+  void add_colliders();
+  /// Adds a limit constraint per limited joint.
+  void add_joint_limits();
+
+  /// Records which bodies touch a static world object after a step.
   void update_ground_contacts();
+  /// Bullet's internal tick callback: runs the substep hook before each substep.
   static void before_substep(btDynamicsWorld* world, btScalar h);
 
   std::shared_ptr<const mjcf::Model> model_;

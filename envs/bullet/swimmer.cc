@@ -1,6 +1,5 @@
 #include "envs/bullet/swimmer.h"
 
-#include <algorithm>
 #include <limits>
 
 #include "core/rng.h"
@@ -20,21 +19,15 @@ WorldSettings swimmer_world() {
 
 }  // namespace
 
-Swimmer::Swimmer() : Env(make_spec()) {
-  auto model =
-      std::make_shared<const mjcf::Model>(mjcf::load_file(mjcf::models_dir() + "/swimmer.xml"));
-  world_ = std::make_unique<MultibodyWorld>(model, swimmer_world());
-  if (world_->joints().size() != 5 || model->motors.size() != 2) {
-    throw mjcf::ModelError(model->source +
+Swimmer::Swimmer() : RobotEnv(make_spec(), "swimmer.xml", swimmer_world()) {
+  const mjcf::Model& model = world().model();
+  if (world().joints().size() != 5 || model.motors.size() != 2) {
+    throw mjcf::ModelError(model.source +
                            ": the swimmer needs 3 root joints, 2 hinges and 2 motors");
   }
-  for (const mjcf::Motor& m : model->motors) {
-    joints_.push_back(world_->joint_index(m.joint));
-    gears_.push_back(m.gear);
-  }
-  torques_.assign(world_->joints().size(), 0.0);
-  drag_ = std::make_unique<FluidDrag>(*world_, kMedium);
-  world_->set_substep_hook(
+  for (const mjcf::Motor& m : model.motors) add_motor(m);
+  drag_ = std::make_unique<FluidDrag>(world(), kMedium);
+  world().set_substep_hook(
       [drag = drag_.get()](btMultiBody& body, int substep) { drag->apply(body, substep); });
 }
 
@@ -56,33 +49,31 @@ std::shared_ptr<const EnvSpec> Swimmer::make_spec() {
 }
 
 void Swimmer::observe(std::span<float> observation) const {
-  const int n = static_cast<int>(world_->joints().size());
-  for (int j = 2; j < n; ++j) observation[j - 2] = static_cast<float>(world_->joint_position(j));
-  for (int j = 0; j < n; ++j)
-    observation[n - 2 + j] = static_cast<float>(world_->joint_velocity(j));
+  const MultibodyWorld& w = world();
+  const int n = static_cast<int>(w.joints().size());
+  for (int j = 2; j < n; ++j) observation[j - 2] = static_cast<float>(w.joint_position(j));
+  for (int j = 0; j < n; ++j) observation[n - 2 + j] = static_cast<float>(w.joint_velocity(j));
 }
 
 void Swimmer::do_reset(std::uint64_t seed, std::span<float> observation) {
   Rng rng(seed);
-  world_->reset();
+  MultibodyWorld& w = world();
+  w.reset();
   // As Gymnasium: every position, then every velocity, plus U(-0.1, 0.1).
-  const int n = static_cast<int>(world_->joints().size());
+  const int n = static_cast<int>(w.joints().size());
   std::vector<double> q(n);
   for (double& x : q) x = rng.uniform(-0.1, 0.1);
-  for (int j = 0; j < n; ++j) world_->set_joint_state(j, q[j], rng.uniform(-0.1, 0.1));
+  for (int j = 0; j < n; ++j) w.set_joint_state(j, q[j], rng.uniform(-0.1, 0.1));
   observe(observation);
 }
 
 Env::TaskStep Swimmer::do_step(std::span<const float> action, std::span<float> observation) {
   double squares = 0.0;
-  for (std::size_t k = 0; k < joints_.size(); ++k) {
-    torques_[joints_[k]] = gears_[k] * std::clamp(static_cast<double>(action[k]), -1.0, 1.0);
-    squares += static_cast<double>(action[k]) * action[k];
-  }
+  for (int k = 0; k < actuated_joints(); ++k) squares += static_cast<double>(action[k]) * action[k];
   const double before = x();
-  world_->step(torques_);
+  drive(action);
   observe(observation);
-  const double velocity = (x() - before) / world_->settings().control_dt;
+  const double velocity = (x() - before) / world().settings().control_dt;
   return {velocity - 1e-4 * squares, false};
 }
 

@@ -3,10 +3,11 @@
 /// medium modelled by MuJoCo's inertia-box fluid model (fluid_drag.h).
 
 #include <memory>
+#include <optional>
 
 #include "core/env.h"
 #include "envs/bullet/fluid_drag.h"
-#include "envs/bullet/multibody_world.h"
+#include "envs/bullet/robot_env.h"
 
 namespace aerl {
 
@@ -18,7 +19,7 @@ namespace aerl {
 /// both joint velocities. Reward: the root slider's x velocity over the step minus
 /// 1e-4·Σa² (on the unclipped action). Reset: every position and velocity + U(-0.1, 0.1).
 /// Never terminates; 1000 steps; threshold 360.
-class Swimmer final : public Env {
+class Swimmer final : public RobotEnv {
  public:
   /// The medium the swimmer swims in.
   static constexpr FluidMedium kMedium{.density = 4000.0, .viscosity = 0.1};
@@ -28,16 +29,10 @@ class Swimmer final : public Env {
   /// The spec of SwimmerBulletEnv-v0.
   static std::shared_ptr<const EnvSpec> make_spec();
 
-  /// The world (model, links, joints).
-  [[nodiscard]] const MultibodyWorld& world() const { return *world_; }
-  /// The world, to set a state directly (tests, tools).
-  [[nodiscard]] MultibodyWorld& world() { return *world_; }
-  /// Torque per unit of action of motor `k` (its gear).
-  [[nodiscard]] double torque_scale(int k) const { return gears_[k]; }
-  /// Index in world().joints() of motor `k`'s joint.
-  [[nodiscard]] int actuated_joint(int k) const { return joints_[k]; }
+  /// The medium it swims in: kMedium.
+  [[nodiscard]] std::optional<FluidMedium> medium() const override { return kMedium; }
   /// Position of the root slider along x (m).
-  [[nodiscard]] double x() const { return world_->joint_position(0); }
+  [[nodiscard]] double x() const { return world().joint_position(0); }
 
  protected:
   void do_reset(std::uint64_t seed, std::span<float> observation) override;
@@ -46,11 +41,7 @@ class Swimmer final : public Env {
  private:
   void observe(std::span<float> observation) const;
 
-  std::unique_ptr<MultibodyWorld> world_;
   std::unique_ptr<FluidDrag> drag_;
-  std::vector<int> joints_;
-  std::vector<double> gears_;
-  std::vector<double> torques_;
 };
 
 }  // namespace aerl

@@ -21,8 +21,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// progress.csv keeps 10 significant digits.
-void expect_csv_value(double csv, double exact) { EXPECT_NEAR(csv, exact, 1e-9 * std::max(1.0, std::abs(exact))); }
+// progress.csv keeps 10 significant digits of values of the size of `scale`.
+void expect_csv_value(double csv, double exact, double scale) {
+  EXPECT_NEAR(csv, exact, 1e-9 * std::max(1.0, std::abs(scale)));
+}
+void expect_csv_value(double csv, double exact) { expect_csv_value(csv, exact, exact); }
 
 class TrainingTest : public ::testing::Test {
  protected:
@@ -94,7 +97,8 @@ TEST_F(TrainingTest, ReportGroupsSeedsAndTellsVariantsApart) {
   EXPECT_EQ(same.seeds[0].seed, 0u);
   expect_csv_value(same.seeds[1].final_eval, b.result.final_eval_mean);
   expect_csv_value(same.final_eval.mean, (a.result.final_eval_mean + b.result.final_eval_mean) / 2);
-  expect_csv_value(same.final_eval.std, std::abs(a.result.final_eval_mean - b.result.final_eval_mean) / 2);
+  expect_csv_value(same.final_eval.std, std::abs(a.result.final_eval_mean - b.result.final_eval_mean) / 2,
+                   same.final_eval.mean);
   EXPECT_FALSE(same.saved_fraction.has_value());
   expect_csv_value(other.seeds.front().final_eval, v.result.final_eval_mean);
   const std::string table = markdown_table(rows);

@@ -48,7 +48,9 @@ TEST(HalfCheetahTest, NeverTerminatesAndAliveFollowsPitchAndKneeContacts) {
     const bool upright = std::abs(std::asin(std::clamp(-pitch, -1.0, 1.0))) < 1.0;
     ASSERT_EQ(env.reward_terms()[0], upright && !knees ? 1.0 : -1.0) << "step " << t;
     dead += env.reward_terms()[0] < 0;
-    if (t < 999) ASSERT_FALSE(r.terminated || r.truncated) << "step " << t;
+    if (t < 999) {
+      ASSERT_FALSE(r.terminated || r.truncated) << "step " << t;
+    }
   }
   EXPECT_FALSE(r.terminated);
   EXPECT_EQ(r.truncation, Truncation::time_limit);

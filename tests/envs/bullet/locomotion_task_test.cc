@@ -15,15 +15,25 @@
 #include <vector>
 
 #include "core/rng.h"
+#include "envs/bullet/ant.h"
+#include "envs/bullet/half_cheetah.h"
+#include "envs/bullet/hopper.h"
+#include "envs/bullet/walker2d.h"
 #include "envs/registry.h"
 
 namespace aerl {
 namespace {
 
+template <class R>
+std::unique_ptr<LocomotionEnv> make_task() {
+  return std::make_unique<R>();
+}
+
 struct Robot {
   const char* id;
   std::size_t observations, actions, feet;
   double threshold;
+  std::unique_ptr<LocomotionEnv> (*make)();
 };
 
 // Names the robot in test listings instead of dumping its bytes.
@@ -32,16 +42,14 @@ void PrintTo(const Robot& robot, std::ostream* out) { *out << robot.id; }
 class LocomotionTaskTest : public ::testing::TestWithParam<Robot> {
  protected:
   void SetUp() override {
-    env_ = make_env(GetParam().id);
-    task_ = dynamic_cast<LocomotionEnv*>(env_.get());
-    ASSERT_NE(task_, nullptr);
+    env_ = GetParam().make();
     obs_.resize(env_->spec().observation_space.size());
     action_.resize(env_->spec().action_space.size());
   }
 
   // The parts' mean (x, y) as PyBullet counts them: body COMs, joint pivots, the floor's origin.
   double distance_to_target() const {
-    const MultibodyWorld& w = task_->world();
+    const MultibodyWorld& w = env_->world();
     double x = 0.0, y = 0.0;
     for (std::size_t b = 0; b < w.bodies().size(); ++b) {
       x += w.com_transform(static_cast<int>(b)).getOrigin().x();
@@ -55,13 +63,13 @@ class LocomotionTaskTest : public ::testing::TestWithParam<Robot> {
     return std::hypot(1000.0 - x / parts, y / parts);
   }
 
-  std::unique_ptr<Env> env_;
-  LocomotionEnv* task_ = nullptr;
+  std::unique_ptr<LocomotionEnv> env_;
   std::vector<float> obs_, action_;
 };
 
 TEST_P(LocomotionTaskTest, SpecIsPyBullets) {
   const EnvSpec& spec = env_->spec();
+  EXPECT_EQ(spec.id, GetParam().id);
   EXPECT_EQ(spec.engine, "bullet");
   EXPECT_EQ(spec.observation_space.size(), GetParam().observations);
   EXPECT_EQ(spec.action_space.size(), GetParam().actions);
@@ -73,7 +81,7 @@ TEST_P(LocomotionTaskTest, SpecIsPyBullets) {
 }
 
 TEST_P(LocomotionTaskTest, ResetPutsEachJointWithinATenthOfARadianAtRest) {
-  const MultibodyWorld& w = task_->world();
+  const MultibodyWorld& w = env_->world();
   bool moved = false;
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     env_->reset(seed, obs_);
@@ -82,10 +90,10 @@ TEST_P(LocomotionTaskTest, ResetPutsEachJointWithinATenthOfARadianAtRest) {
     EXPECT_NEAR(obs_[2], 1.0f, 1e-6);
     for (int i = 3; i < 6; ++i) EXPECT_EQ(obs_[i], 0.0f);
     for (std::size_t k = 0; k < action_.size(); ++k) {
-      const JointInfo& j = w.joints()[task_->actuated_joint(static_cast<int>(k))];
+      const JointInfo& j = w.joints()[env_->actuated_joint(static_cast<int>(k))];
       const double q = 0.5 * (j.lower + j.upper) + 0.5 * obs_[8 + 2 * k] * (j.upper - j.lower);
       EXPECT_LE(std::abs(q), 0.1 + 1e-6);
-      EXPECT_NEAR(q, w.joint_position(task_->actuated_joint(static_cast<int>(k))), 1e-6);
+      EXPECT_NEAR(q, w.joint_position(env_->actuated_joint(static_cast<int>(k))), 1e-6);
       EXPECT_EQ(obs_[8 + 2 * k + 1], 0.0f);
       moved = moved || std::abs(q) > 0.01;
     }
@@ -96,7 +104,7 @@ TEST_P(LocomotionTaskTest, ResetPutsEachJointWithinATenthOfARadianAtRest) {
 }
 
 TEST_P(LocomotionTaskTest, RewardTermsFollowTheirFormulas) {
-  const double dt = task_->world().settings().control_dt;
+  const double dt = env_->world().settings().control_dt;
   const std::size_t n = action_.size();
   Rng rng(7);
   int steps = 0;
@@ -106,7 +114,7 @@ TEST_P(LocomotionTaskTest, RewardTermsFollowTheirFormulas) {
     for (int t = 0; t < 150; ++t) {
       for (float& a : action_) a = static_cast<float>(rng.uniform(-1.2, 1.2));
       const StepResult r = env_->step(action_, obs_);
-      const auto& terms = task_->reward_terms();
+      const auto& terms = env_->reward_terms();
       for (const float v : obs_) ASSERT_LE(std::abs(v), 5.0f);
       EXPECT_NEAR(r.reward, terms[0] + terms[1] + terms[2] + terms[3], 1e-12);
       EXPECT_TRUE(terms[0] == 1.0 || terms[0] == -1.0);
@@ -124,7 +132,9 @@ TEST_P(LocomotionTaskTest, RewardTermsFollowTheirFormulas) {
         at_limit += std::abs(obs_[8 + 2 * k]) > 0.99f;
         speeds_clipped = speeds_clipped || std::abs(obs_[8 + 2 * k + 1]) >= 5.0f;
       }
-      if (!speeds_clipped) EXPECT_NEAR(terms[2], -2.0 * power / n - 0.1 * squares / n, 1e-5);
+      if (!speeds_clipped) {
+        EXPECT_NEAR(terms[2], -2.0 * power / n - 0.1 * squares / n, 1e-5);
+      }
       EXPECT_DOUBLE_EQ(terms[3], -0.1 * at_limit);
       ++steps;
       if (r.terminated || r.truncated) break;
@@ -157,7 +167,7 @@ TEST_P(LocomotionTaskTest, SameSeedSameEpisodeDifferentSeedAnother) {
 }
 
 TEST_P(LocomotionTaskTest, ActionsBeyondTheBoxDriveLikeTheBoundButCostMore) {
-  auto other = make_env(GetParam().id);
+  auto other = GetParam().make();
   std::vector<float> obs_other(obs_.size());
   env_->reset(5, obs_);
   other->reset(5, obs_other);
@@ -169,18 +179,16 @@ TEST_P(LocomotionTaskTest, ActionsBeyondTheBoxDriveLikeTheBoundButCostMore) {
   const StepResult r = env_->step(action_, obs_);
   const StepResult s = other->step(big, obs_other);
   EXPECT_EQ(obs_, obs_other);
-  const auto* other_task = dynamic_cast<const LocomotionEnv*>(other.get());
-  EXPECT_EQ(task_->reward_terms()[1], other_task->reward_terms()[1]);
+  EXPECT_EQ(env_->reward_terms()[1], other->reward_terms()[1]);
   // The stall cost -0.1·mean(a²) grows ninefold; the speed cost threefold.
   EXPECT_LT(s.reward, r.reward);
-  EXPECT_NEAR(other_task->reward_terms()[2], 3.0 * task_->reward_terms()[2] - 0.1 * (9.0 - 3.0),
-              1e-5);
+  EXPECT_NEAR(other->reward_terms()[2], 3.0 * env_->reward_terms()[2] - 0.1 * (9.0 - 3.0), 1e-5);
 }
 
 TEST_P(LocomotionTaskTest, ZeroActionNeverSinksThroughTheGround) {
   std::fill(action_.begin(), action_.end(), 0.0f);
   env_->reset(1, obs_);
-  const MultibodyWorld& w = task_->world();
+  const MultibodyWorld& w = env_->world();
   for (int t = 0; t < 300; ++t) {
     const StepResult r = env_->step(action_, obs_);
     for (std::size_t b = 0; b < w.bodies().size(); ++b) {
@@ -191,15 +199,16 @@ TEST_P(LocomotionTaskTest, ZeroActionNeverSinksThroughTheGround) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, LocomotionTaskTest,
-                         ::testing::Values(Robot{"HopperBulletEnv-v0", 15, 3, 1, 2500.0},
-                                           Robot{"Walker2DBulletEnv-v0", 22, 6, 2, 2500.0},
-                                           Robot{"HalfCheetahBulletEnv-v0", 26, 6, 6, 3000.0},
-                                           Robot{"AntBulletEnv-v0", 28, 8, 4, 2500.0}),
-                         [](const auto& info) {
-                           std::string id = info.param.id;
-                           return id.substr(0, id.find("BulletEnv"));
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Robots, LocomotionTaskTest,
+    ::testing::Values(Robot{"HopperBulletEnv-v0", 15, 3, 1, 2500.0, &make_task<Hopper>},
+                      Robot{"Walker2DBulletEnv-v0", 22, 6, 2, 2500.0, &make_task<Walker2D>},
+                      Robot{"HalfCheetahBulletEnv-v0", 26, 6, 6, 3000.0, &make_task<HalfCheetah>},
+                      Robot{"AntBulletEnv-v0", 28, 8, 4, 2500.0, &make_task<Ant>}),
+    [](const auto& info) {
+      std::string id = info.param.id;
+      return id.substr(0, id.find("BulletEnv"));
+    });
 
 // A one-joint robot in a world whose gravity is `gravity`.
 class Exploding final : public LocomotionEnv {

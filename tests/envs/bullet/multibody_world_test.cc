@@ -11,12 +11,19 @@
 #include <numbers>
 #include <vector>
 
+#include "core/data_dir.h"
+
 namespace aerl {
 namespace {
 
 std::shared_ptr<const mjcf::Model> model(const std::string& body) {
   return std::make_shared<const mjcf::Model>(mjcf::parse(
       "<mujoco model=\"t\"><worldbody>" + body + "</worldbody></mujoco>", "inline.xml"));
+}
+
+// The suite's model `file` under data/models.
+std::shared_ptr<const mjcf::Model> suite_model(const std::string& file) {
+  return std::make_shared<const mjcf::Model>(mjcf::load_file(data_path("models/" + file).string()));
 }
 
 const std::string kBall =
@@ -130,8 +137,7 @@ TEST(MultibodyWorldTest, ConstantTorqueDrivesAJointToItsLimitAndHoldsIt) {
 }
 
 TEST(MultibodyWorldTest, HopperLinksMassesAndInertiasArePyBullets) {
-  const auto m =
-      std::make_shared<const mjcf::Model>(mjcf::load_file(mjcf::models_dir() + "/hopper.xml"));
+  const auto m = suite_model("hopper.xml");
   MultibodyWorld world(m);
   btMultiBody* mb = world.multibody();
   // Fixed massless base at the origin, two massless slide links, then torso, thigh, leg, foot.
@@ -175,8 +181,7 @@ TEST(MultibodyWorldTest, OneGeomAtTheComKeepsItsExactInertia) {
 }
 
 TEST(MultibodyWorldTest, ResetReplaysTheSameTrajectoryBitForBit) {
-  const auto m =
-      std::make_shared<const mjcf::Model>(mjcf::load_file(mjcf::models_dir() + "/walker2d.xml"));
+  const auto m = suite_model("walker2d.xml");
   MultibodyWorld world(m);
   auto run = [&world](double phase) {
     world.reset();
@@ -202,8 +207,7 @@ TEST(MultibodyWorldTest, ComVelocitiesAreTheRatesOfTheComPositions) {
   settings.control_dt = 0.0005;
   settings.substeps = 1;
   settings.ground = false;  // no contact or limit impulses: positions integrate the velocities
-  const auto m =
-      std::make_shared<const mjcf::Model>(mjcf::load_file(mjcf::models_dir() + "/walker2d.xml"));
+  const auto m = suite_model("walker2d.xml");
   MultibodyWorld world(m, settings);
   std::vector<double> torques(world.joints().size(), 0.0);
   for (std::size_t j = 3; j < torques.size(); ++j) torques[j] = j % 2 ? 2.0 : -1.5;
