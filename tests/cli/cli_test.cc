@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/data_dir.h"
+#include "tests/temp_dir_test.h"
 
 namespace {
 
@@ -31,16 +32,8 @@ std::string slurp(const fs::path& path) {
   return s.str();
 }
 
-class CliTest : public ::testing::Test {
+class CliTest : public aerl::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    // Unique per process: several checkouts may run their tests at once.
-    dir_ = fs::temp_directory_path() / ("aerl_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   Result run(const std::string& args) {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
     const std::string command = std::string(AERL_BINARY) + " " + args + " >" + out.string() +
@@ -57,8 +50,6 @@ class CliTest : public ::testing::Test {
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
     EXPECT_NE(r.err.find(needle), std::string::npos) << args << "\n" << r.err;
   }
-
-  fs::path dir_;
 };
 
 TEST_F(CliTest, HelpOnEveryCommand) {

@@ -8,20 +8,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "tests/temp_dir_test.h"
+
 namespace aerl {
 namespace {
 
 namespace fs = std::filesystem;
 
-class RunLogTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("aerl_run_log_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+using RunLogTest = testing::TempDirTest;
 
 TEST_F(RunLogTest, ATableReadsBackAsWritten) {
   const RunLog log(dir_);

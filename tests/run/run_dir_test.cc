@@ -11,22 +11,14 @@
 #include <string>
 
 #include "core/checkpoint.h"
+#include "tests/temp_dir_test.h"
 
 namespace aerl {
 namespace {
 
 namespace fs = std::filesystem;
 
-class RunDirTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("aerl_run_dir_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+using RunDirTest = testing::TempDirTest;
 
 nlohmann::ordered_json metadata(const std::string& algo) {
   return {{"algo", algo}, {"env", "Pendulum-v1"}, {"seed", 7}, {"config", {{"steps", 300}, {"gamma", 0.5}}}};
@@ -99,31 +91,25 @@ TEST_F(RunDirTest, AnExistingRunIsKeptUnlessForced) {
   EXPECT_NO_THROW(RunDir(dir_, true));
 }
 
+// read_run(dir) throws std::runtime_error saying `needle`.
+void expect_unreadable(const fs::path& dir, const std::string& needle) {
+  try {
+    read_run(dir);
+    ADD_FAILURE() << "read; expected: " << needle;
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(RunDirTest, WhatIsNotARunIsRefusedNamingTheFile) {
-  fs::create_directories(dir_);
-  EXPECT_THROW(read_run(dir_), std::runtime_error);
+  expect_unreadable(dir_, "cannot read");
   std::ofstream(dir_ / "config.json") << "{\"algo\": \"td3\"}";
   std::ofstream(dir_ / "progress.csv") << "steps,eval_mean\n";
-  try {
-    read_run(dir_);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("config.json"), std::string::npos) << e.what();
-  }
+  expect_unreadable(dir_, "config.json");
   std::ofstream(dir_ / "config.json") << metadata("td3").dump();
-  try {
-    read_run(dir_);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("no evaluation yet"), std::string::npos) << e.what();
-  }
+  expect_unreadable(dir_, "no evaluation yet");
   std::ofstream(dir_ / "progress.csv") << "steps,eval_mean\n10,5\n";
-  try {
-    read_run(dir_);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("has no episodes column"), std::string::npos) << e.what();
-  }
+  expect_unreadable(dir_, "has no episodes column");
 }
 
 }  // namespace

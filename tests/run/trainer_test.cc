@@ -13,6 +13,7 @@
 #include "algos/off_policy.h"
 #include "algos/td3.h"
 #include "core/checkpoint.h"
+#include "tests/temp_dir_test.h"
 
 namespace aerl {
 namespace {
@@ -50,15 +51,7 @@ Td3Config tiny() {
   return c;
 }
 
-class TrainerTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("aerl_trainer_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+using TrainerTest = testing::TempDirTest;
 
 std::vector<std::string> lines(const fs::path& p) {
   std::ifstream in(p);

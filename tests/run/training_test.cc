@@ -15,6 +15,7 @@
 #include "core/checkpoint.h"
 #include "core/run_log.h"
 #include "run/report.h"
+#include "tests/temp_dir_test.h"
 
 namespace aerl {
 namespace {
@@ -27,15 +28,8 @@ void expect_csv_value(double csv, double exact, double scale) {
 }
 void expect_csv_value(double csv, double exact) { expect_csv_value(csv, exact, exact); }
 
-class TrainingTest : public ::testing::Test {
+class TrainingTest : public testing::TempDirTest {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() / ("aerl_training_" + std::to_string(::getpid()) + "_" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-
   TrainSummary tiny(const std::string& algo, std::uint64_t seed, std::vector<std::string> more = {}) {
     std::vector<std::string> overrides{"actor_hidden=[8]", "critic_hidden=[8]", "eval_episodes=1",
                                        "learning_starts=100", "random_steps=100", "batch_size=16"};
@@ -43,10 +37,9 @@ class TrainingTest : public ::testing::Test {
     const std::atomic<bool> stop{false};
     return train({.experiment = {.algo = algo, .env = "Pendulum-v1", .seed = seed, .steps = 1000, .eval_every = 500,
                                  .overrides = overrides},
-                  .out = root_ / (algo + "-s" + std::to_string(seed))},
+                  .out = dir_ / (algo + "-s" + std::to_string(seed))},
                  stop);
   }
-  fs::path root_;
 };
 
 TEST_F(TrainingTest, Td3WritesEveryFileOfItsRun) {
@@ -87,7 +80,7 @@ TEST_F(TrainingTest, AerlLogsEveryGenerationAndItsSteps) {
 
 TEST_F(TrainingTest, ReportGroupsSeedsAndTellsVariantsApart) {
   const TrainSummary a = tiny("td3", 0), b = tiny("td3", 1), v = tiny("td3", 5, {"gamma=0.5"});
-  const std::vector<ReportRow> rows = group_runs(collect_runs({root_}));
+  const std::vector<ReportRow> rows = group_runs(collect_runs({dir_}));
   ASSERT_EQ(rows.size(), 2u);
   const ReportRow& same = rows[0].seeds.size() == 2 ? rows[0] : rows[1];
   const ReportRow& other = &same == &rows[0] ? rows[1] : rows[0];
@@ -103,7 +96,7 @@ TEST_F(TrainingTest, ReportGroupsSeedsAndTellsVariantsApart) {
   expect_csv_value(other.seeds.front().final_eval, v.result.final_eval_mean);
   const std::string table = markdown_table(rows);
   EXPECT_NE(table.find("| Pendulum-v1 | td3 (gamma=0.5) | 1k | s5 "), std::string::npos) << table;
-  EXPECT_THROW(collect_runs({root_ / "absent"}), std::runtime_error);
+  EXPECT_THROW(collect_runs({dir_ / "absent"}), std::runtime_error);
 }
 
 }  // namespace
