@@ -6,7 +6,13 @@
 
 namespace aerl {
 namespace {
-int rank_class(const Individual& x, bool stopped_last) { return !x.evaluated ? 0 : (x.stopped && stopped_last ? 1 : 2); }
+// Diverged (an evaluation with a non-finite fitness) < unevaluated < stopped (with stopped_last)
+// < finished.
+int rank_class(const Individual& x, bool stopped_last) {
+  if (!x.evaluated) return 1;
+  if (!std::isfinite(x.fitness)) return 0;
+  return x.stopped && stopped_last ? 2 : 3;
+}
 }  // namespace
 
 bool ranks_above(const Individual& a, const Individual& b, bool stopped_last) {

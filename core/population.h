@@ -17,10 +17,11 @@ struct Individual {
   bool stopped = false;      ///< Its last evaluation was stopped early (fitness is partial).
 };
 
-/// True when `a` ranks above `b`: an evaluated individual above an unevaluated one; with
-/// `stopped_last`, a finished evaluation above a stopped one whatever the returns (a stopped
-/// return is partial, not a fitness), else finished and stopped ones by their returns alike;
-/// within a class, the higher fitness wins.
+/// True when `a` ranks above `b`: a diverged individual (evaluated, fitness not finite: an actor
+/// that wrote a non-finite action) below every other; an evaluated individual above an
+/// unevaluated one; with `stopped_last`, a finished evaluation above a stopped one whatever the
+/// returns (a stopped return is partial, not a fitness), else finished and stopped ones by their
+/// returns alike; within a class, the higher fitness wins.
 bool ranks_above(const Individual& a, const Individual& b, bool stopped_last = true);
 
 /// Indices of `population`, best first by ranks_above (ties keep index order).

@@ -24,6 +24,25 @@ TEST(PopulationTest, FinishedAboveStoppedAboveUnevaluated) {
   EXPECT_FALSE(ranks_above(pop[0], pop[1], false));
 }
 
+TEST(PopulationTest, ADivergedIndividualRanksLastAlways) {
+  const MlpSpec spec{{1, 1}};
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<Individual> pop;
+  auto add = [&](double f, bool evaluated, bool stopped) { pop.push_back({Mlp(spec), f, evaluated, stopped}); };
+  add(-inf, true, false);                                  // 0: diverged
+  add(-1e9, true, true);                                   // 1: stopped, very poor
+  add(-inf, false, false);                                 // 2: unevaluated
+  add(std::numeric_limits<double>::quiet_NaN(), true, false);  // 3: diverged to NaN
+  add(-1e9, true, false);                                  // 4: finished, very poor
+  for (const bool stopped_last : {true, false}) {
+    const std::vector<int> order = rank_population(pop, stopped_last);
+    EXPECT_EQ(std::vector<int>(order.end() - 2, order.end()), (std::vector<int>{0, 3})) << stopped_last;
+    EXPECT_EQ(order[2], 2) << "an unevaluated individual ranks above a diverged one";
+    EXPECT_FALSE(ranks_above(pop[0], pop[2], stopped_last));
+    EXPECT_TRUE(ranks_above(pop[1], pop[0], stopped_last));
+  }
+}
+
 TEST(PopulationTest, PoorChildrenSetIncreaseSignSafe) {
   const MlpSpec spec{{1, 1}};
   std::vector<Individual> pop;
