@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "algos/ddpg.h"
@@ -31,6 +32,34 @@ class ActionRewardEnv final : public Env {
     obs[0] = 0.0f;
     return {action[0], false};
   }
+};
+
+// Each episode's return is the next value of a script (all of it on the first step; 10 steps).
+class ScriptedReturnEnv final : public Env {
+ public:
+  explicit ScriptedReturnEnv(std::vector<double> returns)
+      : Env(std::make_shared<const EnvSpec>(EnvSpec{.id = "ScriptedReturn-v0",
+                                                    .engine = "test",
+                                                    .observation_space = Box::uniform(1, -1, 1),
+                                                    .action_space = Box::uniform(1, -1, 1),
+                                                    .max_episode_steps = 10})),
+        returns_(std::move(returns)) {}
+
+ protected:
+  void do_reset(std::uint64_t, std::span<float> obs) override {
+    obs[0] = 0.0f;
+    t_ = 0;
+    ++episode_;
+  }
+  TaskStep do_step(std::span<const float>, std::span<float> obs) override {
+    obs[0] = 0.0f;
+    return {t_++ == 0 ? returns_.at(episode_ - 1) : 0.0, false};
+  }
+
+ private:
+  std::vector<double> returns_;
+  std::size_t episode_ = 0;
+  int t_ = 0;
 };
 
 // A learner whose actor outputs a scripted constant: the i-th RL evaluation acts with
@@ -139,28 +168,60 @@ TEST(AerlTest, FixedSigmaAblationNeverAdapts) {
   EXPECT_DOUBLE_EQ(aerl.mutation_strength().sigma, 0.1);
 }
 
-TEST(AerlTest, AdaptiveSigmaFollowsAlgorithmOne) {
-  ActionRewardEnv env;
-  AerlAlgorithm aerl(std::make_unique<ScriptedLearner>(std::vector<float>{0.1f}), env, config(0), Rng(4));
+// Population 2 (individual 0 the elite, 1 the child), the EA every iteration, no early
+// termination; each iteration's episodes are the RL actor's, then individual 0's, then 1's.
+AerlConfig two_individuals() {
+  AerlConfig c = config(0);
+  c.population.population_size = 2;
+  c.population.elite_fraction = 0.5;
+  c.early_termination = false;
+  return c;
+}
+
+TEST(AerlTest, IncreaseAndSigmaByHand) {
+  // Generation: elite's, child's return → line 8 (poor below f_e − 0.5·|f_e|):
+  //   0: 10, 2 → poor (2 < 5); 1: 10, 8 → not poor; 2: 4, 1 → poor (1 < 2); 3: −10, −14 → not poor
+  //   (−14 ≥ −15: sign-safe). The RL actor's −1000 never beats the population.
+  ScriptedReturnEnv env({-1000, 10, 2, -1000, 10, 8, -1000, 4, 1, -1000, -10, -14, -1000, 0, 0});
+  AerlAlgorithm aerl(std::make_unique<ScriptedLearner>(std::vector<float>{0.0f}), env, two_individuals(), Rng(4));
   std::vector<GenerationRecord> rows;
-  for (int i = 0; i < 6; ++i) {
+  for (int i = 0; i < 5; ++i) {
     aerl.iterate();
     for (const GenerationRecord& g : aerl.take_generations()) rows.push_back(g);
   }
-  ASSERT_EQ(rows.size(), 6u);
-  EXPECT_TRUE(aerl.take_generations().empty()) << "each generation is reported once";
-  EXPECT_EQ(rows[0].strength.sigma, 0.1);
-  EXPECT_FALSE(rows[0].increase.has_value()) << "the first generation uses the initial σ";
-  // Each later row is Algorithm 1 applied to the previous one with the logged flag.
-  for (std::size_t g = 1; g < rows.size(); ++g) {
-    EXPECT_EQ(rows[g].generation, static_cast<long>(g));
-    ASSERT_TRUE(rows[g].increase.has_value());
-    MutationStrength s = rows[g - 1].strength;
-    update_strength(s, *rows[g].increase);
-    EXPECT_DOUBLE_EQ(rows[g].strength.sigma, s.sigma) << g;
-    EXPECT_DOUBLE_EQ(rows[g].strength.upper, s.upper) << g;
-    EXPECT_DOUBLE_EQ(rows[g].strength.lower, s.lower) << g;
+  ASSERT_EQ(rows.size(), 5u);
+  // Algorithm 1 from (σ, u, l) = (0.1, 1, 0) with increase = false, true, false, true.
+  const std::vector<std::optional<bool>> increase{std::nullopt, false, true, false, true};
+  const std::vector<MutationStrength> expected{
+      {0.1, 1.0, 0.0}, {0.05, 0.1, 0.0}, {0.075, 0.1, 0.05}, {0.0625, 0.075, 0.05}, {0.06875, 0.075, 0.0625}};
+  for (std::size_t g = 0; g < rows.size(); ++g) {
+    EXPECT_EQ(rows[g].increase, increase[g]) << g;
+    EXPECT_DOUBLE_EQ(rows[g].strength.sigma, expected[g].sigma) << g;
+    EXPECT_DOUBLE_EQ(rows[g].strength.upper, expected[g].upper) << g;
+    EXPECT_DOUBLE_EQ(rows[g].strength.lower, expected[g].lower) << g;
   }
+}
+
+TEST(AerlTest, RlActorThatDoesNotBeatThePopulationIsNotCopied) {
+  // Lines 10–11. Iteration 1: the population gets 10 and 2, the RL actor's 5 does not beat 10;
+  // iteration 2: the RL actor's 50 beats 10 and 8 and replaces the worst (individual 1, at 8).
+  ScriptedReturnEnv env({5, 10, 2, 50, 10, 8});
+  AerlAlgorithm aerl(std::make_unique<ScriptedLearner>(std::vector<float>{0.3f}), env, two_individuals(), Rng(5));
+  const auto rl = aerl.learner().actor().parameters();
+  auto is_rl = [&](int i) {
+    const auto p = aerl.population()[i].actor.parameters();
+    return std::equal(rl.begin(), rl.end(), p.begin());
+  };
+  aerl.iterate();
+  EXPECT_FALSE(is_rl(0));
+  EXPECT_FALSE(is_rl(1));
+  EXPECT_EQ(aerl.population()[0].fitness, 10.0);
+  EXPECT_EQ(aerl.population()[1].fitness, 2.0);
+  aerl.iterate();
+  EXPECT_FALSE(is_rl(0));
+  EXPECT_TRUE(is_rl(1)) << "the copy lands in the worst slot";
+  EXPECT_EQ(aerl.population()[1].fitness, 50.0);
+  EXPECT_EQ(aerl.population()[0].fitness, 10.0);
 }
 
 TEST(AerlTest, WithoutEarlyTerminationEveryExperienceIsStored) {
