@@ -19,7 +19,7 @@ void StepAverage::add(int t, double cumulative) {
 
 Evaluation evaluate_with_early_termination(Env& env, std::uint64_t seed, const Actor& actor,
                                            const EarlyTerminationRule& rule, StepAverage& avg,
-                                           ReplayBuffer& staging, ReplayBuffer& replay) {
+                                           ReplayBuffer& staging, ReplayBuffer& replay, long max_steps) {
   const EnvSpec& spec = env.spec();
   std::vector<float> obs(spec.observation_space.size()), next(obs.size());
   std::vector<float> action(spec.action_space.size()), env_action(action.size());
@@ -54,8 +54,9 @@ Evaluation evaluate_with_early_termination(Env& env, std::uint64_t seed, const A
     }
     // Line 13: update avg.
     avg.add(t, result.fitness);
-    // Lines 11–12: a finished episode's experience goes to R.
-    if (r.terminated || r.truncated) {
+    // Lines 11–12: a finished episode's experience goes to R (and so does a cut one's).
+    result.cut = !r.terminated && !r.truncated && result.steps >= max_steps;
+    if (r.terminated || r.truncated || result.cut) {
       replay.append(staging);
       return result;
     }

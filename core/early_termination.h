@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -42,6 +43,9 @@ struct Evaluation {
   long steps = 0;        ///< Environment steps taken.
   bool stopped = false;  ///< Ended by early termination; its transitions were discarded.
   bool unstable = false; ///< Ended by a non-finite simulation state or action.
+  /// Ended by `max_steps` (the run's step budget) before the episode's end: its experience is
+  /// kept as at a time limit, its fitness is partial.
+  bool cut = false;
 };
 
 /// Writes an action in normalised units ([-1, 1] per element) for an observation.
@@ -54,9 +58,11 @@ using Actor = std::function<void(std::span<const float> observation, std::span<f
 /// after every step that did not stop the episode (line 13 follows the break of line 10). A
 /// transition with a non-finite next state is not staged, and its episode counts as finished. An
 /// actor that writes a non-finite action ends the evaluation before that step, unstable, with
-/// fitness −∞ and nothing appended to R (the env refuses such actions).
+/// fitness −∞ and nothing appended to R (the env refuses such actions). An episode still running
+/// after `max_steps` steps ends there, cut, its experience appended to R.
 Evaluation evaluate_with_early_termination(Env& env, std::uint64_t seed, const Actor& actor,
                                            const EarlyTerminationRule& rule, StepAverage& avg,
-                                           ReplayBuffer& staging, ReplayBuffer& replay);
+                                           ReplayBuffer& staging, ReplayBuffer& replay,
+                                           long max_steps = std::numeric_limits<long>::max());
 
 }  // namespace aerl

@@ -137,6 +137,7 @@ std::string markdown_table(const std::vector<ReportRow>& rows) {
     for (const SeedResult& s : row.seeds) {
       by_seed += format("%ss%llu %.1f", by_seed.empty() ? "" : ", ", static_cast<unsigned long long>(s.seed), s.final_eval);
       if (s.steps < row.budget) by_seed += " (at " + budget_text(s.steps) + ", unfinished)";
+      if (s.steps > row.budget) by_seed += " (at " + budget_text(s.steps) + ", past the budget)";
       if (s.sigma) {
         const SigmaPath& p = *s.sigma;
         sigma += format("%ss%llu %.3g → %.3g [%.3g, %.3g], %ld (%ld)", sigma.empty() ? "" : "; ",

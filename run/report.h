@@ -30,7 +30,9 @@ struct SigmaPath {
 struct SeedResult {
   std::uint64_t seed = 0;          ///< The run seed.
   double final_eval = 0.0;         ///< Its last evaluation's mean return.
-  long steps = 0;                  ///< Steps of that evaluation (below the budget: unfinished).
+  /// Steps of that evaluation: the budget, or below it for an unfinished run, or above it for a
+  /// run made before runs stopped at their budget.
+  long steps = 0;
   std::optional<SigmaPath> sigma;  ///< σ's path (AERL only).
 };
 

@@ -49,6 +49,25 @@ class EarlyTerminationTest : public ::testing::Test {
   ReplayBuffer staging_{5, 1, 1}, replay_{100, 1, 1};
 };
 
+TEST_F(EarlyTerminationTest, TheStepBudgetCutsAnEpisodeAndKeepsItsExperience) {
+  env_.rewards = {1, 2, 3, 4, 5};
+  const Evaluation cut = evaluate_with_early_termination(env_, 0, actor_, {true, 2}, avg_, staging_, replay_, 3);
+  EXPECT_TRUE(cut.cut);
+  EXPECT_FALSE(cut.stopped);
+  EXPECT_EQ(cut.steps, 3);
+  EXPECT_DOUBLE_EQ(cut.fitness, 6.0);
+  ASSERT_EQ(replay_.size(), 3u);
+  TransitionBatch batch;
+  Rng rng(1);
+  replay_.sample(50, rng, batch);
+  for (int c = 0; c < 50; ++c) EXPECT_EQ(batch.not_done[c], 1.0f) << "a cut episode bootstraps";
+  EXPECT_EQ(avg_.count(3), 1);
+  // An episode that ends by its time limit exactly at the budget is not cut.
+  const Evaluation whole = evaluate_with_early_termination(env_, 0, actor_, {false, 2}, avg_, staging_, replay_, 5);
+  EXPECT_FALSE(whole.cut);
+  EXPECT_EQ(whole.steps, 5);
+}
+
 TEST_F(EarlyTerminationTest, FirstEpisodeRunsToTheEndAndSetsTheAverage) {
   const Evaluation e = run({1, 1, 1, 1, 1}, {true, 2});
   EXPECT_FALSE(e.stopped);
