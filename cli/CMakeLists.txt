@@ -4,6 +4,7 @@ add_executable(aerl
   compare_command.cc
   describe_command.cc
   envs_command.cc
+  action_replay.cc
   policy_factory.cc
   report_command.cc
   rollout_command.cc

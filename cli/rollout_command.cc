@@ -10,7 +10,9 @@
 
 #include "cli/commands.h"
 #include "cli/policy_factory.h"
+#include "cli/action_replay.h"
 #include "cli/trace_csv.h"
+#include "core/atomic_file.h"
 #include "core/rollout.h"
 #include "envs/registry.h"
 
@@ -24,6 +26,8 @@ struct RolloutOptions {
   int episodes = 1;
   std::string policy = "random";
   std::string trace;
+  std::string actions;
+  std::string draws;
   bool json = false;
 };
 
@@ -67,7 +71,9 @@ void print_json(const RolloutOptions& options, const std::vector<Episode>& episo
 void run(const RolloutOptions& options) {
   const EnvEntry& entry = find_env(options.env);
   auto env = entry.make();
-  auto policy = make_policy(options.policy, entry);
+  std::unique_ptr<Policy> policy =
+      options.actions.empty() ? make_policy(options.policy, entry)
+                              : std::make_unique<ActionReplay>(options.actions, env->spec().action_space.size());
   std::optional<TraceCsv> trace;
   if (!options.trace.empty()) {
     trace.emplace(options.trace, env->spec().observation_space.size(),
@@ -75,6 +81,7 @@ void run(const RolloutOptions& options) {
   }
 
   std::vector<Episode> episodes;
+  nlohmann::ordered_json draws = nlohmann::ordered_json::array();
   for (int k = 0; k < options.episodes; ++k) {
     StepObserver observer;
     if (trace) {
@@ -82,8 +89,10 @@ void run(const RolloutOptions& options) {
                              const StepResult& result) { trace->write(k, t, obs, action, result); };
     }
     episodes.push_back(run_episode(*env, *policy, options.seed + k, observer));
+    draws.push_back({{"seed", options.seed + k}, {"draws", env->reset_draws()}});
   }
   if (trace) trace->commit();
+  if (!options.draws.empty()) write_file_atomically(options.draws, draws.dump() + "\n");
   options.json ? print_json(options, episodes) : print_text(options, episodes);
 }
 
@@ -101,6 +110,11 @@ void add_rollout_command(CLI::App& app) {
   cmd->add_option("--policy", options->policy, "zero, random, heuristic or the path of a policy checkpoint")->capture_default_str();
   cmd->add_option("--trace", options->trace,
                   "Write one CSV row per step: episode,t,obs_*,action_*,reward,terminated,truncated");
+  cmd->add_option("--actions", options->actions,
+                  "Replay the action_* columns of this CSV (e.g. a --trace file), row by row across episodes")
+      ->excludes("--policy");
+  cmd->add_option("--draws", options->draws,
+                  "Write each episode's reset draws (the reference's order and units) as a JSON array");
   cmd->add_flag("--json", options->json, "Print exactly one JSON object instead of the table");
   cmd->callback([options] { run(*options); });
 }

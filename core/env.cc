@@ -28,6 +28,7 @@ void Env::check_observation_buffer(std::span<float> observation) const {
 
 void Env::reset(std::uint64_t seed, std::span<float> observation) {
   check_observation_buffer(observation);
+  draws_.clear();
   do_reset(seed, observation);
   elapsed_steps_ = 0;
   running_ = true;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "core/spaces.h"
 
@@ -67,6 +68,9 @@ class Env {
 
   /// Steps taken in the current episode.
   [[nodiscard]] int elapsed_steps() const { return elapsed_steps_; }
+  /// The random values the last reset drew, in the order and units in which the environment's
+  /// reference implementation draws them (for parity checks that hand them to the reference).
+  [[nodiscard]] const std::vector<double>& reset_draws() const { return draws_; }
 
  protected:
   /// The result of the task's own step, before the framework adds truncation.
@@ -82,11 +86,17 @@ class Env {
   virtual void do_reset(std::uint64_t seed, std::span<float> observation) = 0;
   /// Task step: `action` has the right size and is finite; out-of-box values are the task's to treat.
   virtual TaskStep do_step(std::span<const float> action, std::span<float> observation) = 0;
+  /// Records `value`, drawn by do_reset, in reset_draws(); returns it.
+  double record_draw(double value) {
+    draws_.push_back(value);
+    return value;
+  }
 
  private:
   void check_observation_buffer(std::span<float> observation) const;
 
   std::shared_ptr<const EnvSpec> spec_;
+  std::vector<double> draws_;
   int elapsed_steps_ = 0;
   bool running_ = false;
 };
