@@ -3,7 +3,8 @@
 # configures and builds incrementally, then runs what was asked.
 #
 #   ./run.sh main        the main job: `aerl envs`, then AERL(TD3) vs ERL vs TD3 on Pendulum-v1 (a few minutes)
-#   ./run.sh test        build and run the test suite (every test but those labelled `slow`)
+#   ./run.sh test        build, make the parity venv, run the test suite (every label but `slow`)
+#   ./run.sh parity      only the parity tests against the reference implementations (label `parity`)
 #   ./run.sh learning    only the learning regressions (label `learning`, the `slow` ones too)
 #   ./run.sh bench       build and run the benchmarks; JSON under bench/results/<machine>/
 #   ./run.sh build       configure and build only
@@ -53,6 +54,25 @@ build() {
   cmake --build "$build_dir" -j "${AERL_JOBS:-$(nproc)}"
 }
 
+# The virtual environment of the parity tests: the pinned references of tests/parity/requirements.txt,
+# made once under the build tree and remade when that file changes.
+parity_venv() {
+  local venv="$build_dir/parity-venv" requirements="$root/tests/parity/requirements.txt"
+  if [ -f "$venv/requirements.txt" ] && cmp -s "$requirements" "$venv/requirements.txt"; then return 0; fi
+  echo "run.sh: installing the parity references into ${venv#"$root"/} (once)" >&2
+  rm -rf "$venv"
+  if ! python3 -m venv "$venv" 2>/dev/null; then
+    [ "$(id -u)" -eq 0 ] && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends python3-venv >/dev/null
+    /usr/bin/python3 -m venv "$venv" || { echo "run.sh: cannot create a Python venv (python3-venv)" >&2; exit 2; }
+  fi
+  if ! "$venv/bin/pip" install -q --disable-pip-version-check -r "$requirements"; then
+    echo "run.sh: the parity references could not be installed from PyPI (see above); tests/parity needs them" >&2
+    rm -rf "$venv"
+    exit 2
+  fi
+  cp "$requirements" "$venv/requirements.txt"
+}
+
 machine_name() {
   local cpu
   cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | tr -cs 'A-Za-z0-9' '-' | sed 's/^-//;s/-$//')
@@ -73,7 +93,13 @@ case "$cmd" in
     ;;
   test)
     build
+    parity_venv
     ctest --test-dir "$build_dir" --output-on-failure -j "${AERL_JOBS:-$(nproc)}" -LE slow "$@"
+    ;;
+  parity)
+    build
+    parity_venv
+    ctest --test-dir "$build_dir" --output-on-failure -L parity "$@"
     ;;
   learning)
     build
