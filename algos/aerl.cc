@@ -29,7 +29,8 @@ ConfigFields AerlConfig::fields() {
                  config_field("sigma_upper_init", sigma_upper_init),
                  config_field("sigma_lower_init", sigma_lower_init),
                  config_field("poor_fraction", poor.fraction),
-                 config_field("stopped_is_poor", poor.stopped_is_poor)});
+                 config_field("stopped_is_poor", poor.stopped_is_poor),
+                 config_field("same_step_poor", poor.same_step)});
 }
 
 AerlAlgorithm::AerlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const AerlConfig& config, Rng rng)

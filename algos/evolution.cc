@@ -62,13 +62,15 @@ Evaluation EvolutionaryAlgorithm::evaluate_rl(bool explore, const EarlyTerminati
     account_.steps_discarded += e.steps;
   }
   last_rl_fitness_ = e.fitness;
+  last_rl_returns_ = e.returns;
   return e;
 }
 
 Evaluation EvolutionaryAlgorithm::evaluate_individual(int i, const EarlyTerminationRule& rule) {
   Mlp& actor = population_[i].actor;
   const Actor act = [&](auto obs, auto a) { actor.forward(obs, a); };
-  const Evaluation e = evaluate_with_early_termination(env_, rng_.next_u64(), act, rule, average_, staging_, replay_);
+  Evaluation e = evaluate_with_early_termination(env_, rng_.next_u64(), act, rule, average_, staging_, replay_);
+  population_[i].returns = std::move(e.returns);
   population_[i].fitness = e.fitness;
   population_[i].evaluated = true;
   population_[i].stopped = e.stopped;
@@ -92,6 +94,7 @@ void EvolutionaryAlgorithm::copy_rl_into(int i, std::optional<double> fitness) {
   population_[i].fitness = fitness.value_or(-std::numeric_limits<double>::infinity());
   population_[i].evaluated = fitness.has_value();
   population_[i].stopped = false;
+  population_[i].returns = fitness ? last_rl_returns_ : std::vector<double>{};
 }
 
 void EvolutionaryAlgorithm::end_generation(std::optional<MutationStrength> strength, std::optional<bool> increase) {

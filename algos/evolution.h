@@ -73,8 +73,9 @@ class EvolutionaryAlgorithm : public Algorithm {
   Evaluation evaluate_individual(int i, const EarlyTerminationRule& rule);
   /// `n` gradient updates of the learner on R, once learning_starts steps were taken in all.
   void gradient_steps(long n);
-  /// Overwrites individual `i` with the RL actor; `fitness` is its finished evaluation's return,
-  /// or none when the copy is to be evaluated anew.
+  /// Overwrites individual `i` with the RL actor; `fitness` is the return of its last evaluation,
+  /// which finished (the copy takes that evaluation's returns too), or none when the copy is to
+  /// be evaluated anew.
   void copy_rl_into(int i, std::optional<double> fitness);
   /// Counts the generation just run; with `strength` (AERL), records it and the `increase`
   /// that produced it for take_generations().
@@ -91,6 +92,7 @@ class EvolutionaryAlgorithm : public Algorithm {
   StepAccount account_;
   long episodes_ = 0;
   double last_rl_fitness_ = 0.0;
+  std::vector<double> last_rl_returns_;
   std::vector<GenerationRecord> new_generations_;
 };
 

@@ -42,6 +42,7 @@ Evaluation evaluate_with_early_termination(Env& env, std::uint64_t seed, const A
     const StepResult r = env.step(env_action, next);
     const int t = static_cast<int>(++result.steps);
     result.fitness += r.reward;
+    result.returns.push_back(result.fitness);
     if (r.truncation == Truncation::non_finite) {
       result.unstable = true;
     } else {

@@ -46,6 +46,7 @@ struct Evaluation {
   /// Ended by `max_steps` (the run's step budget) before the episode's end: its experience is
   /// kept as at a time limit, its fitness is partial.
   bool cut = false;
+  std::vector<double> returns;  ///< The cumulative return after each step taken.
 };
 
 /// Writes an action in normalised units ([-1, 1] per element) for an observation.

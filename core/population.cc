@@ -31,12 +31,22 @@ std::vector<int> rank_population(std::span<const Individual> population, bool st
 
 bool some_child_not_poor(std::span<const Individual> population, std::span<const int> elites,
                          std::span<const int> children, const PoorRule& rule) {
-  double best_elite = -std::numeric_limits<double>::infinity();
-  for (int e : elites) best_elite = std::max(best_elite, population[e].fitness);
-  const double poor_below = best_elite - rule.fraction * std::abs(best_elite);
+  // The best elite's return after `steps` steps (0: its whole fitness).
+  auto best_elite = [&](std::size_t steps) {
+    double best = -std::numeric_limits<double>::infinity();
+    for (int e : elites) {
+      const Individual& elite = population[e];
+      const bool partial = steps > 0 && steps < elite.returns.size();
+      best = std::max(best, partial ? elite.returns[steps - 1] : elite.fitness);
+    }
+    return best;
+  };
+  const double whole = best_elite(0);
   return std::ranges::any_of(children, [&](int c) {
     const Individual& child = population[c];
-    return std::isfinite(child.fitness) && (!child.stopped || !rule.stopped_is_poor) && child.fitness >= poor_below;
+    if (!std::isfinite(child.fitness) || (child.stopped && rule.stopped_is_poor)) return false;
+    const double f_e = child.stopped && rule.same_step ? best_elite(child.returns.size()) : whole;
+    return child.fitness >= f_e - rule.fraction * std::abs(f_e);
   });
 }
 

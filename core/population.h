@@ -15,6 +15,8 @@ struct Individual {
   double fitness = -std::numeric_limits<double>::infinity();  ///< Last evaluation's return.
   bool evaluated = false;    ///< Evaluated since it last changed.
   bool stopped = false;      ///< Its last evaluation was stopped early (fitness is partial).
+  /// The cumulative return after each step of its last evaluation (its length is the steps taken).
+  std::vector<double> returns;
 };
 
 /// True when `a` ranks above `b`: a diverged individual (evaluated, fitness not finite: an actor
@@ -35,11 +37,17 @@ struct PoorRule {
   /// Whether a stopped child is poor whatever its partial return (true) or is judged by that
   /// return, the fitness Algorithm 2 gives it (false).
   bool stopped_is_poor = false;
+  /// When a stopped child is judged by its partial return: against the best elite's return at
+  /// the step the child stopped (true: like with like, whatever the sign of the rewards), or
+  /// against the elites' whole fitness (false).
+  bool same_step = false;
 };
 
 /// Algorithm 3, line 8: `increase` is true when some of `children` (indices into `population`)
 /// is not poor next to the best of `elites` (not empty) by `rule`; a child whose fitness is not
-/// finite (a diverged actor's −∞) is always poor.
+/// finite (a diverged actor's −∞) is always poor. With `rule.same_step`, a stopped child at step t
+/// is compared with the best of the elites' returns at step t (an elite whose episode ended
+/// sooner counts with its whole return).
 bool some_child_not_poor(std::span<const Individual> population, std::span<const int> elites,
                          std::span<const int> children, const PoorRule& rule);
 

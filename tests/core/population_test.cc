@@ -68,5 +68,39 @@ TEST(PopulationTest, PoorChildrenSetIncreaseSignSafe) {
   EXPECT_FALSE(some_child_not_poor(pop, elites, std::vector<int>{4}, {.fraction = 10, .stopped_is_poor = false}));
 }
 
+TEST(PopulationTest, SameStepJudgesAStoppedChildLikeWithLike) {
+  // The elite earns `per_step` a step for 100 steps; the child stopped after 5 steps at `partial`.
+  const MlpSpec spec{{1, 1}};
+  auto population = [&](double per_step, double partial) {
+    std::vector<Individual> pop{{Mlp(spec), 100 * per_step, true, false}, {Mlp(spec), partial, true, true}};
+    for (int t = 1; t <= 100; ++t) pop[0].returns.push_back(t * per_step);
+    pop[1].returns = {partial, partial, partial, partial, partial};
+    return pop;
+  };
+  const std::vector<int> elites{0}, children{1};
+  const PoorRule whole{.fraction = 0.5}, same_step{.fraction = 0.5, .same_step = true};
+  // Positive rewards: 3 after 5 steps is poor next to the elite's 100, not next to its 5 then.
+  auto pop = population(1.0, 3.0);
+  EXPECT_FALSE(some_child_not_poor(pop, elites, children, whole));
+  EXPECT_TRUE(some_child_not_poor(pop, elites, children, same_step));
+  // Negative rewards: −7 after 5 steps is never poor next to −100, but is next to −5 at step 5
+  // when the bar is −7.5 + ε.
+  pop = population(-1.0, -7.0);
+  EXPECT_TRUE(some_child_not_poor(pop, elites, children, whole));
+  EXPECT_TRUE(some_child_not_poor(pop, elites, children, same_step));
+  pop = population(-1.0, -8.0);
+  EXPECT_FALSE(some_child_not_poor(pop, elites, children, same_step));
+  // The same relative shortfall reads the same way whatever the sign.
+  EXPECT_EQ(some_child_not_poor(population(1.0, 2.0), elites, children, same_step),
+            some_child_not_poor(population(-1.0, -8.0), elites, children, same_step));
+  // An elite whose episode ended before the child stopped counts with its whole return.
+  pop = population(1.0, 3.0);
+  pop[0].returns.resize(4);
+  pop[0].fitness = 4.0;
+  EXPECT_TRUE(some_child_not_poor(pop, elites, children, same_step));
+  pop[1].fitness = 1.0;
+  EXPECT_FALSE(some_child_not_poor(pop, elites, children, same_step));
+}
+
 }  // namespace
 }  // namespace aerl
