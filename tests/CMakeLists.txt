@@ -1,5 +1,6 @@
-# GoogleTest programs, one per module, mirroring the source tree.
+# GoogleTest programs, one per module, mirroring the source tree; the parity tests in parity/.
 include(GoogleTest)
+add_subdirectory(parity)
 
 # aerl_add_test(NAME SOURCES ... LIBS ... LABELS ...): a test program whose tests ctest
 # discovers at run time, with the README's labels (unit, cli, learning, slow); the default test
@@ -35,7 +36,7 @@ aerl_add_test(envs_test
           envs/registry_test.cc
   LIBS aerl_envs LABELS unit)
 aerl_add_test(algos_test
-  SOURCES algos/actor_critic_test.cc algos/aerl_test.cc algos/presets_test.cc
+  SOURCES algos/actor_critic_test.cc algos/aerl_test.cc algos/erl_test.cc algos/presets_test.cc
   LIBS aerl_run LABELS unit)
 aerl_add_test(run_test
   SOURCES run/experiment_test.cc run/run_dir_test.cc run/trainer_test.cc run/training_test.cc

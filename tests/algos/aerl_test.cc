@@ -272,38 +272,5 @@ TEST(AerlTest, SameSeedSameRun) {
   }
 }
 
-TEST(ErlTest, ElitesSurviveUnchangedAndMutationLeavesBiases) {
-  ActionRewardEnv env;
-  ErlConfig c;
-  c.population.population_size = 5;
-  c.population.elite_fraction = 0.2;
-  c.sync_period = 1000;
-  DdpgConfig ddpg;
-  ddpg.base.actor_hidden = ddpg.base.critic_hidden = {4};
-  ddpg.base.learning_starts = 1'000'000;
-  ErlAlgorithm erl(std::make_unique<Ddpg>(1, 1, ddpg, Rng(9)), env, c, Rng(10));
-  std::vector<std::vector<float>> before;
-  for (const Individual& x : erl.population()) before.emplace_back(x.actor.parameters().begin(), x.actor.parameters().end());
-  erl.iterate();
-  const int elite = rank_population(erl.population()).front();
-  const auto& elite_params = erl.population()[elite].actor.parameters();
-  EXPECT_TRUE(std::equal(elite_params.begin(), elite_params.end(), before[elite].begin()));
-  // Every non-elite's biases are some old individual's biases (mutation touches weights only).
-  for (int i = 0; i < 5; ++i) {
-    if (i == elite) continue;
-    Mlp& actor = const_cast<Mlp&>(erl.population()[i].actor);
-    const auto bias = actor.layer(0).bias;
-    bool found = false;
-    for (const auto& old : before) {
-      Mlp probe(actor.spec());
-      std::copy(old.begin(), old.end(), probe.parameters().begin());
-      found = found || probe.layer(0).bias == bias;
-    }
-    EXPECT_TRUE(found) << i;
-  }
-  EXPECT_EQ(erl.step_account().evals_stopped, 0);
-  EXPECT_EQ(erl.replay().size(), static_cast<std::size_t>(erl.step_account().rl_steps + erl.step_account().pop_steps));
-}
-
 }  // namespace
 }  // namespace aerl
