@@ -40,7 +40,7 @@ AerlAlgorithm::AerlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, con
   config_.validate();
 }
 
-long AerlAlgorithm::run_generation() {
+long AerlAlgorithm::run_generation(long max_steps) {
   // Line 5: Algorithm 1 — adapt σ from the last generation's `increase`, then mutate.
   std::optional<bool> used;
   if (config_.adaptive_sigma && generations() > 0) {
@@ -61,7 +61,11 @@ long AerlAlgorithm::run_generation() {
   // Lines 6–7: evaluate every individual with Algorithm 2.
   const EarlyTerminationRule rule{config_.early_termination, config_.min_steps};
   long steps = 0;
-  for (std::size_t i = 0; i < population.size(); ++i) steps += evaluate_individual(static_cast<int>(i), rule).steps;
+  for (std::size_t i = 0; i < population.size(); ++i) {
+    const Evaluation e = evaluate_individual(static_cast<int>(i), rule, max_steps - steps);
+    steps += e.steps;
+    if (e.cut || (steps == max_steps && i + 1 < population.size())) return steps;  // the budget is spent
+  }
 
   // Line 8: increase unless every new individual is poor next to the best elite.
   const std::span<const int> children(ranked.begin() + n_elites, ranked.end());
@@ -72,12 +76,12 @@ long AerlAlgorithm::run_generation() {
   return steps;
 }
 
-long AerlAlgorithm::iterate() {
+long AerlAlgorithm::run_iteration(long max_steps) {
   // Line 3: evaluate the RL actor.
   const EarlyTerminationRule rl_rule{config_.early_termination && config_.rl_early_termination, config_.min_steps};
-  const Evaluation rl = evaluate_rl(config_.rl_exploration, rl_rule);
+  const Evaluation rl = evaluate_rl(config_.rl_exploration, rl_rule, max_steps);
   long steps = rl.steps;
-  const bool finished = !rl.stopped && !rl.unstable;
+  const bool finished = !rl.stopped && !rl.unstable && !rl.cut;
   if (finished && rl.fitness > best_rl_) {
     best_rl_ = rl.fitness;
     stagnant_ = 0;
@@ -86,7 +90,7 @@ long AerlAlgorithm::iterate() {
   }
 
   // Line 4: the EA only when the RL actor made no progress in its last K evaluations.
-  if (stagnant_ >= config_.stagnation_k) steps += run_generation();
+  if (stagnant_ >= config_.stagnation_k && steps < max_steps) steps += run_generation(max_steps - steps);
 
   // Lines 10–11: the RL actor replaces the worst individual when it beats the best one.
   const std::vector<int> ranked = rank_population(population(), config_.population.stopped_last);

@@ -42,19 +42,20 @@ struct AerlConfig {
 
 /// AERL(DDPG) or AERL(TD3), depending on the learner.
 ///
-/// One iterate() is one pass of Algorithm 3's loop: evaluate the RL actor (line 3); if it made
+/// One iteration is one pass of Algorithm 3's loop: evaluate the RL actor (line 3); if it made
 /// no progress in its last K evaluations (line 4), mutate (line 5, Algorithm 1), evaluate every
 /// individual with early termination (lines 6–7, Algorithm 2), update `increase` (line 8) and
 /// the elites (line 9); copy the RL actor over the worst individual when its finished
 /// evaluation beats every finished individual's fitness (lines 10–11); then as many gradient
 /// updates as environment steps this pass took (line 12). Children cycle over the elites in
 /// rank order. The first generation mutates with the initial σ: Algorithm 1 needs an `increase`
-/// that only an evaluated generation gives.
+/// that only an evaluated generation gives. When the step limit ends a pass early (the run's
+/// budget), the generation is left unfinished: no `increase`, no σ row, no copy of a cut RL
+/// evaluation.
 class AerlAlgorithm final : public EvolutionaryAlgorithm {
  public:
   /// AERL around `learner`, stepping `env`, all draws from `rng`.
   AerlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const AerlConfig& config, Rng rng);
-  long iterate() override;
 
   /// σ, u and l now.
   [[nodiscard]] const MutationStrength& mutation_strength() const { return strength_; }
@@ -62,7 +63,8 @@ class AerlAlgorithm final : public EvolutionaryAlgorithm {
  private:
   [[nodiscard]] const PopulationConfig& population_config() const override { return config_.population; }
   [[nodiscard]] std::optional<MutationStrength> strength() const override { return strength_; }
-  long run_generation();
+  long run_iteration(long max_steps) override;
+  long run_generation(long max_steps);
 
   AerlConfig config_;
   MutationStrength strength_;

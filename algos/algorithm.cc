@@ -1,8 +1,18 @@
 #include "algos/algorithm.h"
 
+#include <cassert>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace aerl {
+
+long Algorithm::iterate(long max_steps) {
+  if (max_steps < 1) throw std::invalid_argument("iterate: max_steps is " + std::to_string(max_steps) + ", expected ≥ 1");
+  const long steps = run_iteration(max_steps);
+  assert(steps >= 0 && steps <= max_steps);
+  return steps;
+}
 
 std::vector<std::string> StepAccount::columns() {
   return {"rl_steps", "pop_steps", "evals_stopped", "steps_discarded", "pop_steps_saved", "generations"};

@@ -1,6 +1,7 @@
 #pragma once
 /// @file What the Trainer drives: any learning algorithm, one unit of work at a time.
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,14 +47,20 @@ struct GenerationRecord {
   [[nodiscard]] std::vector<double> values() const;
 };
 
-/// A training algorithm. The Trainer calls iterate() until the step budget is spent, evaluates
-/// evaluation_actor() every E steps, logs the extra columns and the generations it reports.
+/// A training algorithm. The Trainer calls iterate() with the steps left in the budget until it is
+/// spent, so that a run ends at exactly its budget; it evaluates evaluation_actor() every E
+/// steps, logs the extra columns and the generations the algorithm reports.
 class Algorithm {
  public:
+  /// No step limit.
+  static constexpr long kUnlimited = std::numeric_limits<long>::max();
+
   virtual ~Algorithm() = default;
-  /// One unit of work (an env step for DDPG and TD3, one iteration of Algorithm 3 for AERL);
-  /// returns the environment steps it took, every individual's counted.
-  virtual long iterate() = 0;
+  /// One unit of work (an env step for DDPG and TD3, one iteration of Algorithm 3 for AERL, one
+  /// generation for ERL) of at most `max_steps` (≥ 1) environment steps: an episode still
+  /// running when they are spent is cut there, and the work left undone. Returns the steps taken,
+  /// every individual's counted.
+  long iterate(long max_steps = kUnlimited);
   /// The network to evaluate and checkpoint (the RL actor, or the population's best).
   [[nodiscard]] virtual const Mlp& evaluation_actor() const = 0;
   /// Training episodes finished.
@@ -66,6 +73,10 @@ class Algorithm {
   [[nodiscard]] virtual StepAccount step_account() const = 0;
   /// The generations recorded since the last call, oldest first (AERL's σ path; none otherwise).
   [[nodiscard]] virtual std::vector<GenerationRecord> take_generations() { return {}; }
+
+ protected:
+  /// iterate()'s work, within `max_steps` (≥ 1).
+  virtual long run_iteration(long max_steps) = 0;
 };
 
 }  // namespace aerl

@@ -268,7 +268,7 @@ bool ErlAlgorithm::learning_started() {
   return account.rl_steps + account.pop_steps >= learner().base_config().learning_starts && replay().size() > 0;
 }
 
-long ErlAlgorithm::iterate() {
+long ErlAlgorithm::run_iteration(long max_steps) {
   // Evaluate the population (no early termination: every experience goes to R).
   const EarlyTerminationRule keep_all{false, 0};
   long steps = 0;
@@ -276,9 +276,14 @@ long ErlAlgorithm::iterate() {
   for (std::size_t i = 0; i < population.size(); ++i) {
     double total = 0.0;
     for (int e = 0; e < config_.episodes_per_individual; ++e) {
-      const Evaluation ev = evaluate_individual(static_cast<int>(i), keep_all);
+      const Evaluation ev = evaluate_individual(static_cast<int>(i), keep_all, max_steps - steps);
       total += ev.fitness;
       steps += ev.steps;
+      if (steps == max_steps) {
+        // The budget is spent inside the evaluations: the generation is left unfinished.
+        gradient_steps(steps);
+        return steps;
+      }
     }
     population[i].fitness = total / config_.episodes_per_individual;
   }
@@ -291,7 +296,7 @@ long ErlAlgorithm::iterate() {
   evolve();
   end_generation();
   // The RL actor's rollout with exploration noise, then one update per frame of the generation.
-  steps += evaluate_rl(true, keep_all).steps;
+  steps += evaluate_rl(true, keep_all, max_steps - steps).steps;
   gradient_steps(steps);
   // Published ERL, Agent.train: synchronised once learning runs, when the game count (every
   // stored episode) is a multiple of the period.

@@ -103,14 +103,15 @@ class ErlAlgorithm final : public EvolutionaryAlgorithm {
   /// ERL around `learner`, stepping `env`, all draws from `rng`. The population is initialised
   /// as the published code does, without the learner's output-layer scale.
   ErlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const ErlConfig& config, Rng rng);
-  /// One generation: evaluations, the SSNE epoch, the RL episode, its updates and the sync.
-  long iterate() override;
 
   /// What the last generation's epoch did (empty before the first).
   [[nodiscard]] const ssne::Generation& last_generation() const { return last_; }
 
  private:
   [[nodiscard]] const PopulationConfig& population_config() const override { return config_.population; }
+  /// One generation: evaluations, the SSNE epoch, the RL episode, its updates and the sync; when
+  /// `max_steps` runs out during the evaluations, only the updates of the steps taken.
+  long run_iteration(long max_steps) override;
   void evolve();
   [[nodiscard]] bool learning_started();
 

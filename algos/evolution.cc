@@ -49,12 +49,13 @@ const Mlp& EvolutionaryAlgorithm::evaluation_actor() const {
   return population_[best].evaluated ? population_[best].actor : learner_->actor();
 }
 
-Evaluation EvolutionaryAlgorithm::evaluate_rl(bool explore, const EarlyTerminationRule& rule) {
+Evaluation EvolutionaryAlgorithm::evaluate_rl(bool explore, const EarlyTerminationRule& rule, long max_steps) {
   ActorCritic& learner = *learner_;
   learner.start_episode();
   const Actor act = explore ? Actor([&](auto obs, auto a) { learner.explore(obs, a); })
                             : Actor([&](auto obs, auto a) { learner.act(obs, a); });
-  const Evaluation e = evaluate_with_early_termination(env_, rng_.next_u64(), act, rule, average_, staging_, replay_);
+  const Evaluation e = evaluate_with_early_termination(env_, rng_.next_u64(), act, rule, average_, staging_, replay_,
+                                                       max_steps);
   account_.rl_steps += e.steps;
   ++episodes_;
   if (e.stopped) {
@@ -66,13 +67,14 @@ Evaluation EvolutionaryAlgorithm::evaluate_rl(bool explore, const EarlyTerminati
   return e;
 }
 
-Evaluation EvolutionaryAlgorithm::evaluate_individual(int i, const EarlyTerminationRule& rule) {
+Evaluation EvolutionaryAlgorithm::evaluate_individual(int i, const EarlyTerminationRule& rule, long max_steps) {
   Mlp& actor = population_[i].actor;
   const Actor act = [&](auto obs, auto a) { actor.forward(obs, a); };
-  Evaluation e = evaluate_with_early_termination(env_, rng_.next_u64(), act, rule, average_, staging_, replay_);
+  Evaluation e = evaluate_with_early_termination(env_, rng_.next_u64(), act, rule, average_, staging_, replay_,
+                                                       max_steps);
   population_[i].returns = std::move(e.returns);
   population_[i].fitness = e.fitness;
-  population_[i].evaluated = true;
+  population_[i].evaluated = !e.cut;
   population_[i].stopped = e.stopped;
   account_.pop_steps += e.steps;
   ++episodes_;

@@ -67,10 +67,12 @@ class EvolutionaryAlgorithm : public Algorithm {
   /// The algorithm's generator (evaluation seeds, mutation and selection draws).
   [[nodiscard]] Rng& rng() { return rng_; }
 
-  /// One episode of the RL actor (with its exploration noise if `explore`), counted as RL steps.
-  Evaluation evaluate_rl(bool explore, const EarlyTerminationRule& rule);
-  /// One episode of individual `i` without noise; records its fitness and whether it stopped.
-  Evaluation evaluate_individual(int i, const EarlyTerminationRule& rule);
+  /// One episode of the RL actor (with its exploration noise if `explore`), counted as RL steps,
+  /// cut after `max_steps`.
+  Evaluation evaluate_rl(bool explore, const EarlyTerminationRule& rule, long max_steps = kUnlimited);
+  /// One episode of individual `i` without noise, cut after `max_steps`; records its fitness and
+  /// whether it stopped (a cut evaluation leaves it unevaluated: its return is partial).
+  Evaluation evaluate_individual(int i, const EarlyTerminationRule& rule, long max_steps = kUnlimited);
   /// `n` gradient updates of the learner on R, once learning_starts steps were taken in all.
   void gradient_steps(long n);
   /// Overwrites individual `i` with the RL actor; `fitness` is the return of its last evaluation,

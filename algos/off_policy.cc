@@ -16,7 +16,7 @@ OffPolicyAlgorithm::OffPolicyAlgorithm(std::unique_ptr<ActorCritic> learner, Env
       action_(env.spec().action_space.size()),
       env_action_(action_.size()) {}
 
-long OffPolicyAlgorithm::iterate() {
+long OffPolicyAlgorithm::run_iteration(long /*max_steps: one step is always within it*/) {
   if (!running_) {
     env_.reset(rng_.next_u64(), obs_);
     learner_->start_episode();

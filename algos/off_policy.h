@@ -11,7 +11,7 @@
 
 namespace aerl {
 
-/// The RL baseline loop: each iterate() takes one env step (uniformly random actions for the
+/// The RL baseline loop: each iteration takes one env step (uniformly random actions for the
 /// first `random_steps`, then the learner's exploration), stores it, and makes one gradient
 /// update once `learning_starts` steps were taken — one update per step, as TD3's reference does.
 /// A transition whose next observation is not finite (Truncation::non_finite) is not stored.
@@ -20,7 +20,6 @@ class OffPolicyAlgorithm final : public Algorithm {
   /// Trains `learner` in `env` (which it steps; it must outlive this), seeds from `rng`.
   OffPolicyAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, Rng rng);
 
-  long iterate() override;
   [[nodiscard]] const Mlp& evaluation_actor() const override { return learner_->actor(); }
   [[nodiscard]] long episodes() const override { return episodes_; }
   [[nodiscard]] std::vector<std::string> log_columns() const override;
@@ -33,6 +32,8 @@ class OffPolicyAlgorithm final : public Algorithm {
   [[nodiscard]] const ReplayBuffer& buffer() const { return buffer_; }
 
  private:
+  long run_iteration(long max_steps) override;
+
   std::unique_ptr<ActorCritic> learner_;
   Env& env_;
   Rng rng_;

@@ -68,7 +68,7 @@ TrainResult Trainer::run(const std::atomic<bool>& stop, bool show_progress) {
   double last_print = -1.0;
   long evaluated_at = -1;
   while (result.steps < config_.steps && !stop.load()) {
-    result.steps += algorithm_.iterate();
+    result.steps += algorithm_.iterate(config_.steps - result.steps);
     if (generations_) dir_.append_generations(algorithm_.take_generations());
     if (result.steps >= next_eval) {
       evaluate();

@@ -280,7 +280,10 @@ TEST_F(CliTest, ReportGroupsSeedsAndRefusesWhatIsNotARun) {
     ASSERT_EQ(run(std::string("train --algo td3 --seed ") + seed + tiny + " --out " + (dir_ / "runs" / seed).string()).code, 0);
   }
   ASSERT_EQ(run("train --algo td3 --set gamma=0.5" + tiny + " --out " + (dir_ / "runs" / "variant").string()).code, 0);
-  ASSERT_EQ(run("train --algo aerl-td3 --set stagnation_k=0 --set population_size=2 --set elite_fraction=0.5" + tiny +
+  // 600 steps: the RL actor's episode and both individuals' make one whole generation.
+  std::string aerl_tiny = tiny;
+  aerl_tiny.replace(aerl_tiny.find("--steps 400"), 11, "--steps 600");
+  ASSERT_EQ(run("train --algo aerl-td3 --set stagnation_k=0 --set population_size=2 --set elite_fraction=0.5" + aerl_tiny +
                 " --out " + (dir_ / "runs" / "aerl").string()).code, 0);
   const Result r = run("report " + (dir_ / "runs").string());
   ASSERT_EQ(r.code, 0) << r.err;
@@ -303,7 +306,7 @@ TEST_F(CliTest, ReportGroupsSeedsAndRefusesWhatIsNotARun) {
   EXPECT_NE(r.out.find(td3_row), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(expected), std::string::npos) << expected << "\n" << r.out;
   EXPECT_NE(r.out.find("| Pendulum-v1 | td3 (gamma=0.5) | 400 | s0 "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("| Pendulum-v1 | aerl-td3 | 400 | s0 "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| Pendulum-v1 | aerl-td3 | 600 | s0 "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("s0 0.1 → "), std::string::npos) << "σ's path: " << r.out;
 
   expect_usage_error("report " + (dir_ / "absent").string(), "neither a run directory");

@@ -30,12 +30,13 @@ void expect_csv_value(double csv, double exact) { expect_csv_value(csv, exact, e
 
 class TrainingTest : public testing::TempDirTest {
  protected:
-  TrainSummary tiny(const std::string& algo, std::uint64_t seed, std::vector<std::string> more = {}) {
+  TrainSummary tiny(const std::string& algo, std::uint64_t seed, std::vector<std::string> more = {},
+                    long steps = 1000) {
     std::vector<std::string> overrides{"actor_hidden=[8]", "critic_hidden=[8]", "eval_episodes=1",
                                        "learning_starts=100", "random_steps=100", "batch_size=16"};
     overrides.insert(overrides.end(), more.begin(), more.end());
     const std::atomic<bool> stop{false};
-    return train({.experiment = {.algo = algo, .env = "Pendulum-v1", .seed = seed, .steps = 1000, .eval_every = 500,
+    return train({.experiment = {.algo = algo, .env = "Pendulum-v1", .seed = seed, .steps = steps, .eval_every = 500,
                                  .overrides = overrides},
                   .out = dir_ / (algo + "-s" + std::to_string(seed))},
                  stop);
@@ -76,6 +77,25 @@ TEST_F(TrainingTest, AerlLogsEveryGenerationAndItsSteps) {
   EXPECT_EQ(r.steps.pop_steps_saved, s.steps.pop_steps_saved);
   EXPECT_EQ(r.steps.generations, s.steps.generations);
   EXPECT_EQ(static_cast<long>(r.generations.size()), s.steps.generations);
+}
+
+TEST_F(TrainingTest, EveryAlgorithmStopsAtExactlyItsBudget) {
+  // 1150 steps: the budget runs out inside an episode of 200 (and inside a generation).
+  for (const std::string algo : {"td3", "ddpg", "aerl-td3", "aerl-ddpg", "erl"}) {
+    SCOPED_TRACE(algo);
+    std::vector<std::string> population;
+    if (has_population(algo)) population.push_back("population_size=3");
+    if (algo.starts_with("aerl")) population.push_back("stagnation_k=0");
+    const TrainSummary s = tiny(algo, 3, population, 1150);
+    EXPECT_EQ(s.result.steps, 1150);
+    EXPECT_EQ(s.steps.rl_steps + s.steps.pop_steps, 1150);
+    const RunRecord r = read_run(s.dir);
+    EXPECT_EQ(r.progress.back().steps, 1150) << "the final evaluation is at the budget";
+    if (s.population) {
+      EXPECT_EQ(static_cast<long>(r.generations.size()), algo == "erl" ? 0 : s.steps.generations)
+          << "an unfinished generation is not recorded";
+    }
+  }
 }
 
 TEST_F(TrainingTest, ReportGroupsSeedsAndTellsVariantsApart) {
