@@ -49,7 +49,7 @@ class ActorCritic {
 
   /// The deterministic action π(s) in normalised units.
   void act(std::span<const float> obs, std::span<float> action);
-  /// π(s) plus the learner's exploration noise, clipped to [-1, 1].
+  /// π(s) plus the learner's exploration noise (TD3 clips it to [-1, 1]; DDPG as configured).
   virtual void explore(std::span<const float> obs, std::span<float> action) = 0;
   /// Called at the start of every training episode (resets temporally correlated noise).
   virtual void start_episode() {}

@@ -7,7 +7,8 @@ namespace aerl {
 
 /// DDPG's hyperparameters; the defaults are ERL's: actor 128-128 tanh with layer norm
 /// (lr 5e-5), critic 400-300 ELU with layer norm (lr 5e-4, gradient-norm clip 10), γ 0.99,
-/// τ 0.001, batch 128, output layers initialised ×0.1, Ornstein-Uhlenbeck exploration.
+/// τ 0.001, batch 128, output layers initialised ×0.1, Ornstein-Uhlenbeck exploration that runs on
+/// across episodes and is neither clipped nor reset.
 ///
 /// ERL's critic sends s and a through separate 200-unit layers and concatenates them; ours feeds
 /// [s; a] to one dense 400-unit layer, a superset of that block structure.
@@ -31,13 +32,18 @@ struct DdpgConfig {
   float ou_theta = 0.15f;  ///< OU mean reversion.
   float ou_sigma = 0.2f;   ///< OU diffusion.
   float ou_scale = 0.3f;   ///< Scale of the OU state added to the action.
+  /// Whether the OU state restarts at 0 every episode (published ERL never resets it).
+  bool ou_reset = false;
+  /// Whether π(s) + noise is clipped to [-1, 1] before it is stored and sent (published ERL sends
+  /// and stores it unclipped; the env then treats an out-of-box action by its own rule).
+  bool clip_exploration = false;
   /// Throws std::invalid_argument naming the field and value when one is out of range.
   void validate() const;
   /// The named fields (the shared ones included).
   ConfigFields fields();
 };
 
-/// The DDPG learner with Ornstein-Uhlenbeck exploration noise, reset every episode.
+/// The DDPG learner with Ornstein-Uhlenbeck exploration noise.
 class Ddpg final : public ActorCritic {
  public:
   /// A learner for `obs_dim` → `act_dim`, its networks and noise drawn from `rng`.

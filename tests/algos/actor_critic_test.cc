@@ -107,9 +107,10 @@ TEST(Td3Test, ExplorationNoiseIsGaussianWithItsStd) {
   EXPECT_NEAR(std::sqrt(sq / n), 0.1, 0.005);
 }
 
-TEST(DdpgTest, OrnsteinUhlenbeckNoiseIsCorrelatedAndResets) {
+TEST(DdpgTest, OrnsteinUhlenbeckNoiseIsCorrelatedAndResetsWhenConfigured) {
   DdpgConfig config;
   config.base.actor_hidden = config.base.critic_hidden = {16};
+  config.ou_reset = true;
   Ddpg ddpg(2, 1, config, Rng(4));
   Mlp::LayerView out = ddpg.actor().layer(ddpg.actor().layer_count() - 1);
   out.weight.setZero();
@@ -134,6 +135,27 @@ TEST(DdpgTest, OrnsteinUhlenbeckNoiseIsCorrelatedAndResets) {
   ddpg.start_episode();
   ddpg.explore(obs, a);
   EXPECT_LT(std::abs(a[0]), 0.3 * 0.2 * 5);  // one step from zero: |scale·σ·N(0,1)| < 5σ
+}
+
+TEST(DdpgTest, ByDefaultTheNoiseRunsOnAcrossEpisodesUnclipped) {
+  DdpgConfig config;
+  config.base.actor_hidden = config.base.critic_hidden = {16};
+  config.ou_sigma = 2.0f;  // large enough that π(s) + noise leaves [-1, 1]
+  Ddpg ddpg(2, 1, config, Rng(4)), reset(2, 1, [&] { DdpgConfig c = config; c.ou_reset = true; return c; }(), Rng(4));
+  std::vector<float> obs{0, 0}, a(1), b(1);
+  bool outside = false;
+  for (int i = 0; i < 200; ++i) {
+    ddpg.explore(obs, a);
+    outside = outside || std::abs(a[0]) > 1.0f;
+  }
+  EXPECT_TRUE(outside) << "published ERL stores and sends the noisy action unclipped";
+  for (int i = 0; i < 200; ++i) reset.explore(obs, b);
+  EXPECT_EQ(a[0], b[0]) << "same draws, same state";
+  ddpg.start_episode();
+  reset.start_episode();
+  ddpg.explore(obs, a);
+  reset.explore(obs, b);
+  EXPECT_NE(a[0], b[0]) << "only the configured learner restarts its noise at 0";
 }
 
 TEST(DdpgTest, UpdatesLowerTheTdErrorAndMoveTargetsByTau) {

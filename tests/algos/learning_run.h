@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -15,21 +16,21 @@
 namespace aerl::learning {
 
 /// Trains `algo` on `env_id` for `steps` with the shipped preset, then each `key=value` of
-/// `overrides`, and seed 0, and returns the mean return of the final 5-episode evaluation.
+/// `overrides`, and `seed`, and returns the mean return of the final 5-episode evaluation.
 inline double train(const std::string& algo, const std::string& env_id, long steps,
-                    const std::vector<std::string>& overrides = {}) {
+                    const std::vector<std::string>& overrides = {}, std::uint64_t seed = 0) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() /
-                       ("aerl_learning_" + std::to_string(::getpid()) + "_" + algo + "_" + env_id);
+  const fs::path dir = fs::temp_directory_path() / ("aerl_learning_" + std::to_string(::getpid()) +
+                                                    "_" + algo + "_" + env_id + "_s" + std::to_string(seed));
   const std::atomic<bool> stop{false};
   const TrainSummary s = aerl::train(
-      {.experiment = {.algo = algo, .env = env_id, .seed = 0, .steps = steps, .overrides = overrides},
+      {.experiment = {.algo = algo, .env = env_id, .seed = seed, .steps = steps, .overrides = overrides},
        .out = dir,
        .force = true},
       stop);
   fs::remove_all(dir);
-  std::printf("%s on %s: final evaluation %.1f ± %.1f after %ld steps (%.1f s)\n", algo.c_str(),
-              env_id.c_str(), s.result.final_eval_mean, s.result.final_eval_std, s.result.steps,
+  std::printf("%s on %s, seed %llu: final evaluation %.1f ± %.1f after %ld steps (%.1f s)\n",
+              algo.c_str(), env_id.c_str(), static_cast<unsigned long long>(seed), s.result.final_eval_mean, s.result.final_eval_std, s.result.steps,
               s.result.wall_s);
   return s.result.final_eval_mean;
 }
