@@ -22,3 +22,9 @@ target_link_libraries(bench_train PRIVATE aerl_algos aerl_envs aerl_bench_report
 
 add_executable(bench_early_termination bench_early_termination.cc)
 target_link_libraries(bench_early_termination PRIVATE aerl_run aerl_bench_report)
+
+# The benchmarks honour Google Benchmark's flags: with --benchmark_format=json stdout is one JSON
+# document (the ratios go to stderr).
+add_test(NAME bench.json_format
+         COMMAND sh -c "\"$<TARGET_FILE:bench_nn>\" --benchmark_filter=BM_ActOne --benchmark_min_time=0.01 --benchmark_format=json | python3 -m json.tool >/dev/null")
+set_tests_properties(bench.json_format PROPERTIES LABELS cli TIMEOUT 120)

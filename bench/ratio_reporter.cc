@@ -4,12 +4,16 @@
 
 namespace aerl::bench {
 
+RatioReporter::RatioReporter() : display_(benchmark::CreateDefaultDisplayReporter()) {}
+
+bool RatioReporter::ReportContext(const Context& context) { return display_->ReportContext(context); }
+
 void RatioReporter::add_ratio(std::string label, std::string numerator, std::string denominator, Kind kind) {
   ratios_.push_back({std::move(label), std::move(numerator), std::move(denominator), kind});
 }
 
 void RatioReporter::ReportRuns(const std::vector<Run>& runs) {
-  ConsoleReporter::ReportRuns(runs);
+  display_->ReportRuns(runs);
   for (const Run& run : runs) {
     if (run.error_occurred) continue;
     // With repetitions the mean aggregate stands for the benchmark; without, its only run.
@@ -31,16 +35,19 @@ const double* RatioReporter::find(const std::string& counter, const std::string&
 }
 
 void RatioReporter::Finalize() {
-  ConsoleReporter::Finalize();
+  display_->Finalize();
   if (ratios_.empty()) return;
-  std::printf("\n%-48s %14s %14s %10s\n", "ratio to the baseline (same run)", "value", "baseline", "ratio");
+  const bool console = dynamic_cast<const benchmark::ConsoleReporter*>(display_.get()) != nullptr;
+  std::FILE* out = console ? stdout : stderr;
+  std::fflush(stdout);
+  std::fprintf(out, "\n%-48s %14s %14s %10s\n", "ratio to the baseline (same run)", "value", "baseline", "ratio");
   for (const Ratio& r : ratios_) {
     const char* counter = r.kind == Kind::cost ? "items_per_second" : r.kind == Kind::fraction ? "gflops" : "cpu_time";
     const double* num = find(counter, r.numerator);
     const double* den = find(counter, r.denominator);
     if (num == nullptr || den == nullptr) continue;  // filtered out of this run
     const double ratio = r.kind == Kind::cost ? *den / *num : *num / *den;
-    std::printf("%-48s %14.4g %14.4g %9.3f%s\n", r.label.c_str(), *num, *den, ratio,
+    std::fprintf(out, "%-48s %14.4g %14.4g %9.3f%s\n", r.label.c_str(), *num, *den, ratio,
                 r.kind == Kind::cost ? "x cost" : r.kind == Kind::fraction ? " of peak" : "x time");
   }
 }
