@@ -12,25 +12,12 @@
 #include "algos/erl.h"
 #include "algos/td3.h"
 #include "envs/classic/pendulum.h"
+#include "tests/algos/action_reward_env.h"
 
 namespace aerl {
 namespace {
 
-// Reward = the action each step, 10 steps per episode: fitness = 10 · action.
-class ActionRewardEnv final : public Env {
- public:
-  ActionRewardEnv()
-      : Env(std::make_shared<const EnvSpec>(EnvSpec{.id = "ActionReward-v0",
-                                                    .engine = "test",
-                                                    .observation_space = Box::uniform(1, -1, 1),
-                                                    .action_space = Box::uniform(1, -1, 1),
-                                                    .max_episode_steps = 10})) {}
-
- protected:
-  void do_reset(std::uint64_t, std::span<float> obs) override { obs[0] = 0.0f; }
-  TaskStep do_step(std::span<const float> action, std::span<float> obs) override {
-    obs[0] = 0.0f;
-    return {action[0], false};
+using testing::ActionRewardEnv;
   }
 };
 
