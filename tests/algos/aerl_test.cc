@@ -18,8 +18,6 @@ namespace aerl {
 namespace {
 
 using testing::ActionRewardEnv;
-  }
-};
 
 // Each episode's return is the next value of a script (all of it on the first step; 10 steps).
 class ScriptedReturnEnv final : public Env {

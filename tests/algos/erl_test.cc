@@ -18,8 +18,6 @@ namespace aerl {
 namespace {
 
 using testing::ActionRewardEnv;
-  }
-};
 
 // A learner whose actor always outputs 0.5 (zero output weights: no individual looks like it);
 // updates are counted and change nothing.
