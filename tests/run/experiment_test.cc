@@ -96,7 +96,7 @@ void expect_same(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 TEST(ExperimentTest, OneSeedOneRunAnotherSeedAnother) {
-  for (const std::string& algo : {"td3", "aerl-td3", "erl"}) {
+  for (const std::string algo : {"td3", "aerl-td3", "erl"}) {
     SCOPED_TRACE(algo);
     const auto a = first_iterations(algo, 3);
     expect_same(a, first_iterations(algo, 3));
