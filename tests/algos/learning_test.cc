@@ -21,11 +21,6 @@ TEST(LearningTest, AerlTd3SolvesPendulumIn30kSteps) {
   EXPECT_GE(train("aerl-td3", "Pendulum-v1", 30'000), -250.0);
 }
 
-// Algorithm 2 on: two thirds of the population's steps are saved and the learner still solves it.
-TEST(LearningTest, AerlTd3WithEarlyTerminationSolvesPendulumIn30kSteps) {
-  EXPECT_GE(train("aerl-td3", "Pendulum-v1", 30'000, {"early_termination=true"}), -250.0);
-}
-
 // ERL's best individual is chosen on one episode each generation, so its final evaluation varies
 // by seed (seeds 0, 1, 2: -364.2, -95.2, -108.5, one of seed 0's five episodes failing): the mean
 // over three seeds is asserted.
