@@ -114,7 +114,7 @@ void add_rollout_command(CLI::App& app) {
                   "Replay the action_* columns of this CSV (e.g. a --trace file), row by row across episodes")
       ->excludes("--policy");
   cmd->add_option("--draws", options->draws,
-                  "Write each episode's reset draws (the reference's order and units) as a JSON array");
+                  "Write each episode's draws (the reset's, then its steps'; the reference's order and units) as a JSON array");
   cmd->add_flag("--json", options->json, "Print exactly one JSON object instead of the table");
   cmd->callback([options] { run(*options); });
 }

@@ -68,8 +68,9 @@ class Env {
 
   /// Steps taken in the current episode.
   [[nodiscard]] int elapsed_steps() const { return elapsed_steps_; }
-  /// The random values the last reset drew, in the order and units in which the environment's
-  /// reference implementation draws them (for parity checks that hand them to the reference).
+  /// The random values drawn since the last reset — by the reset, and by the steps of an env whose
+  /// reference draws in its steps (LunarLander's dispersion) — in the order and units of the
+  /// environment's reference implementation (for parity checks that hand them to the reference).
   [[nodiscard]] const std::vector<double>& reset_draws() const { return draws_; }
 
  protected:
@@ -86,7 +87,7 @@ class Env {
   virtual void do_reset(std::uint64_t seed, std::span<float> observation) = 0;
   /// Task step: `action` has the right size and is finite; out-of-box values are the task's to treat.
   virtual TaskStep do_step(std::span<const float> action, std::span<float> observation) = 0;
-  /// Records `value`, drawn by do_reset, in reset_draws(); returns it.
+  /// Records `value`, drawn by do_reset or do_step, in reset_draws(); returns it.
   double record_draw(double value) {
     draws_.push_back(value);
     return value;

@@ -2,6 +2,7 @@
 add_library(aerl_envs_box2d
   bipedal_walker.cc
   bipedal_walker_sim.cc
+  box2d_v23.cc
   heuristics.cc
   lunar_lander.cc
   lunar_lander_sim.cc

@@ -50,6 +50,7 @@ std::shared_ptr<const EnvSpec> BipedalWalker::make_hardcore_spec() {
 void BipedalWalker::do_reset(std::uint64_t seed, std::span<float> observation) {
   rng_ = Rng(seed);
   sim_.reset(rng_, hardcore_);
+  for (const double v : sim_.reset_draws()) record_draw(v);
   prev_shaping_.reset();
   // As Gymnasium, the first observation is that of one step with the motors off.
   const std::array<float, 4> idle{};

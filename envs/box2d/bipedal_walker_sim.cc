@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "envs/box2d/box2d_v23.h"
 
 namespace aerl::box2d {
 namespace {
@@ -19,9 +18,6 @@ b2Vec2 vec(double x, double y) { return {static_cast<float>(x), static_cast<floa
 
 // NumPy's sign: -1, 0 or +1.
 double sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
-
-// NumPy's integers(lo, hi): uniform on {lo, ..., hi - 1}.
-int integers(Rng& rng, int lo, int hi) { return lo + static_cast<int>(rng.uniform() * (hi - lo)); }
 
 }  // namespace
 
@@ -56,11 +52,30 @@ void BipedalWalkerSim::reset(Rng& rng, bool hardcore) {
   joints_ = {};
   ground_contact_ = {};
   game_over_ = false;
+  draws_.clear();
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, -10.0f));
   world_->SetContactListener(&listener_);
   generate_terrain(rng, hardcore);
   index_lidar_targets();
   build_walker(rng);
+  contact_order_.attach(*world_);
+}
+
+double BipedalWalkerSim::uniform(Rng& rng, double lo, double hi) {
+  draws_.push_back(rng.uniform(lo, hi));
+  return draws_.back();
+}
+
+int BipedalWalkerSim::integers(Rng& rng, int lo, int hi) {
+  // NumPy's integers(lo, hi): uniform on {lo, ..., hi - 1}.
+  const int value = lo + static_cast<int>(rng.uniform() * (hi - lo));
+  draws_.push_back(value);
+  return value;
+}
+
+double BipedalWalkerSim::random(Rng& rng) {
+  draws_.push_back(rng.uniform());
+  return draws_.back();
 }
 
 void BipedalWalkerSim::index_lidar_targets() {
@@ -111,7 +126,7 @@ void BipedalWalkerSim::generate_terrain(Rng& rng, bool hardcore) {
     if (state == grass && !oneshot) {
       // Grass: a damped random walk around the mean height.
       velocity = 0.8 * velocity + 0.01 * sign(kTerrainHeight - y);
-      if (i > kTerrainStartpad) velocity += rng.uniform(-1.0, 1.0) / kScale;
+      if (i > kTerrainStartpad) velocity += uniform(rng, -1.0, 1.0) / kScale;
       y += velocity;
     } else if (state == pit && oneshot) {
       // Pit: two walls 4 steps deep, `counter` steps apart.
@@ -138,7 +153,7 @@ void BipedalWalkerSim::generate_terrain(Rng& rng, bool hardcore) {
       add_terrain_polygon(square);
     } else if (state == stairs && oneshot) {
       // Stairs: 3 or 4 steps of 4 terrain steps each, up or down by one step.
-      stair_height = rng.uniform() > 0.5 ? 1 : -1;
+      stair_height = random(rng) > 0.5 ? 1 : -1;
       stair_width = integers(rng, 4, 5);
       stair_steps = integers(rng, 3, 5);
       original_y = y;
@@ -205,7 +220,7 @@ void BipedalWalkerSim::build_walker(Rng& rng) {
   hull_fixture.filter.categoryBits = kWalkerCategory;
   hull_fixture.filter.maskBits = kTerrainCategory;
   hull_->CreateFixture(&hull_fixture);
-  hull_->ApplyForceToCenter(vec(rng.uniform(-kInitialRandom, kInitialRandom), 0.0), true);
+  hull_->ApplyForceToCenter(vec(uniform(rng, -kInitialRandom, kInitialRandom), 0.0), true);
 
   // A leg segment of half-width `half_w`, density 1, friction at the default 0.2.
   const auto add_segment = [&](double y, double angle, double half_w) {
@@ -232,6 +247,8 @@ void BipedalWalkerSim::build_walker(Rng& rng) {
     def.bodyB = b;
     def.localAnchorA = vec(0.0, anchor_a_y);
     def.localAnchorB = vec(0.0, kLegH / 2);
+    // pybox2d's joint definition sets the reference angle to the bodies' initial relative angle.
+    def.referenceAngle = b->GetAngle() - a->GetAngle();
     def.enableMotor = true;
     def.enableLimit = true;
     def.maxMotorTorque = static_cast<float>(kMotorsTorque);
@@ -262,6 +279,11 @@ void BipedalWalkerSim::set_motors(std::span<const float> action) {
     const double magnitude = std::clamp(std::abs(static_cast<double>(action[j])), 0.0, 1.0);
     joint.SetMaxMotorTorque(static_cast<float>(kMotorsTorque * magnitude));
   }
+}
+
+void BipedalWalkerSim::step() {
+  for (b2RevoluteJoint* joint : joints_) limit_like_v23(*joint);
+  contact_order_.step(kDt, kVelocityIterations, kPositionIterations);
 }
 
 void BipedalWalkerSim::lidar(std::span<float> fractions) const {

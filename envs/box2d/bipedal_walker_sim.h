@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/rng.h"
+#include "envs/box2d/box2d_v23.h"
 
 namespace aerl::box2d {
 
@@ -50,12 +51,19 @@ class BipedalWalkerSim {
   /// initial push are drawn from `rng`.
   void reset(Rng& rng, bool hardcore);
 
+  /// The values the last reset drew, in order and in Gymnasium's units: the terrain's draws
+  /// (uniform(-1, 1) grass slopes, integers as the integer drawn, random() for a stair's
+  /// direction), then the push's x (N). Gymnasium's render-only clouds, drawn between the two
+  /// in Gymnasium, are not drawn here.
+  [[nodiscard]] const std::vector<double>& reset_draws() const { return draws_; }
+
   /// Drives joint i (hip 0, knee 0, hip 1, knee 1) at speed SPEED·sign(a_i) with at most
   /// 80·clip(|a_i|, 0, 1) of torque; `action` has 4 finite elements.
   void set_motors(std::span<const float> action);
 
-  /// Advances the world by one step of 1/50 s with 180 velocity and 60 position iterations.
-  void step() { world_->Step(kDt, kVelocityIterations, kPositionIterations); }
+  /// Advances the world by one step of 1/50 s with 180 velocity and 60 position iterations,
+  /// with 2.3's joint limits and contact order (box2d_v23.h).
+  void step();
 
   /// Casts the 10 lidar rays from the hull and writes each closest terrain hit as a fraction
   /// of the range (1 when nothing is hit) into `fractions` (10 elements). Same result as
@@ -98,12 +106,18 @@ class BipedalWalkerSim {
     const b2Fixture* fixture;
   };
 
+  // Draws from `rng` as NumPy's uniform(lo, hi), integers(lo, hi) and random(), recording
+  // each value in draws_.
+  double uniform(Rng& rng, double lo, double hi);
+  int integers(Rng& rng, int lo, int hi);
+  double random(Rng& rng);
   void generate_terrain(Rng& rng, bool hardcore);
   void add_terrain_polygon(std::span<const b2Vec2> vertices);
   void index_lidar_targets();
   void build_walker(Rng& rng);
 
   ContactListener listener_;
+  ContactOrderV23 contact_order_;   // the world's contact filter; outlives world_
   std::unique_ptr<b2World> world_;  // owns every body and joint; destroyed before listener_
   std::vector<b2Vec2> terrain_;
   std::vector<LidarTarget> lidar_targets_;  // every terrain fixture, sorted by min_x
@@ -113,6 +127,7 @@ class BipedalWalkerSim {
   std::array<b2RevoluteJoint*, 4> joints_{};
   std::array<bool, 2> ground_contact_{};
   bool game_over_ = false;
+  std::vector<double> draws_;
 };
 
 }  // namespace aerl::box2d

@@ -31,6 +31,7 @@ std::shared_ptr<const EnvSpec> LunarLander::make_spec() {
 void LunarLander::do_reset(std::uint64_t seed, std::span<float> observation) {
   rng_ = Rng(seed);
   sim_.reset(rng_);
+  for (const double v : sim_.reset_draws()) record_draw(v);
   prev_shaping_.reset();
   // As Gymnasium, the first observation is that of one step with the engines off.
   const std::array<float, 2> idle{0.0f, 0.0f};
@@ -46,9 +47,10 @@ Env::TaskStep LunarLander::do_step(std::span<const float> action, std::span<floa
     engines.side_direction = lateral > 0.0 ? 1.0 : -1.0;
     engines.side = std::clamp(std::abs(lateral), 0.5, 1.0);
   }
-  // Both dispersion draws happen every step, whichever engine fires.
+  // Both dispersion draws happen every step, whichever engine fires; Gymnasium draws them from
+  // the same generator as the reset, so they are recorded after the reset's draws.
   std::array<double, 2> dispersion{};
-  for (double& d : dispersion) d = rng_.uniform(-1.0, 1.0) / Sim::kScale;
+  for (double& d : dispersion) d = record_draw(rng_.uniform(-1.0, 1.0)) / Sim::kScale;
   sim_.fire(engines, dispersion);
   sim_.step();
 

@@ -19,7 +19,9 @@ namespace aerl {
 /// angle and angular velocity in Gymnasium's scaled units, then the two leg contacts.
 /// Crashing (the body touches the ground) or leaving the screen (|x| ≥ 1) ends the episode
 /// with -100; coming to rest (Box2D puts the lander to sleep) ends it with +100.
-/// 1000 steps, solved at 200.
+/// 1000 steps, solved at 200. reset_draws() holds, as Gymnasium draws them from one generator,
+/// the reset's 12 heights and push, then two dispersion values per step (the reset's idle step
+/// included).
 class LunarLander final : public Env {
  public:
   /// A lander with Gymnasium's defaults (gravity -10, no wind).

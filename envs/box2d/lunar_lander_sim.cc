@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "envs/box2d/box2d_v23.h"
 
 namespace aerl::box2d {
 namespace {
@@ -45,17 +44,25 @@ void LunarLanderSim::reset(Rng& rng) {
   world_.reset();
   lander_ = nullptr;
   legs_ = {};
+  joints_ = {};
   leg_contact_ = {};
   game_over_ = false;
+  draws_.clear();
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, -10.0f));
   world_->SetContactListener(&listener_);
   build_terrain(rng);
   build_lander(rng);
+  contact_order_.attach(*world_);
+}
+
+double LunarLanderSim::uniform(Rng& rng, double lo, double hi) {
+  draws_.push_back(rng.uniform(lo, hi));
+  return draws_.back();
 }
 
 void LunarLanderSim::build_terrain(Rng& rng) {
   std::array<double, kChunks + 1> height{};
-  for (double& h : height) h = rng.uniform(0.0, kH / 2.0);
+  for (double& h : height) h = uniform(rng, 0.0, kH / 2.0);
   std::array<double, kChunks> chunk_x{};
   for (int i = 0; i < kChunks; ++i) chunk_x[i] = kW / (kChunks - 1) * i;
   for (int i = kChunks / 2 - 2; i <= kChunks / 2 + 2; ++i) height[i] = kHelipadY;
@@ -105,8 +112,8 @@ void LunarLanderSim::build_lander(Rng& rng) {
   hull_def.filter.maskBits = kGroundCategory;
   lander_->CreateFixture(&hull_def);
 
-  const double fx = rng.uniform(-kInitialRandom, kInitialRandom);
-  const double fy = rng.uniform(-kInitialRandom, kInitialRandom);
+  const double fx = uniform(rng, -kInitialRandom, kInitialRandom);
+  const double fy = uniform(rng, -kInitialRandom, kInitialRandom);
   lander_->ApplyForceToCenter(vec(fx, fy), true);
 
   for (int k = 0; k < 2; ++k) {
@@ -132,6 +139,8 @@ void LunarLanderSim::build_lander(Rng& rng) {
     joint.bodyB = leg;
     joint.localAnchorA = vec(0.0, 0.0);
     joint.localAnchorB = vec(i * kLegAway / kScale, kLegDown / kScale);
+    // pybox2d's joint definition sets the reference angle to the bodies' initial relative angle.
+    joint.referenceAngle = leg->GetAngle() - lander_->GetAngle();
     joint.enableMotor = true;
     joint.enableLimit = true;
     joint.maxMotorTorque = static_cast<float>(kLegSpringTorque);
@@ -139,8 +148,13 @@ void LunarLanderSim::build_lander(Rng& rng) {
     // The leg on +x (i = -1) swings in [0.4, 0.9], the other in [-0.9, -0.4].
     joint.lowerAngle = static_cast<float>(i < 0 ? 0.9 - 0.5 : -0.9);
     joint.upperAngle = static_cast<float>(i < 0 ? 0.9 : -0.9 + 0.5);
-    world_->CreateJoint(&joint);
+    joints_[k] = static_cast<b2RevoluteJoint*>(world_->CreateJoint(&joint));
   }
+}
+
+void LunarLanderSim::step() {
+  for (b2RevoluteJoint* joint : joints_) limit_like_v23(*joint);
+  contact_order_.step(kDt, kVelocityIterations, kPositionIterations);
 }
 
 void LunarLanderSim::fire(const Engines& engines, std::array<double, 2> dispersion) {

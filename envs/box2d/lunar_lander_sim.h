@@ -6,8 +6,10 @@
 
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "core/rng.h"
+#include "envs/box2d/box2d_v23.h"
 
 namespace aerl::box2d {
 
@@ -53,12 +55,17 @@ class LunarLanderSim {
   /// Gymnasium's order (12 heights, then the push's x and y).
   void reset(Rng& rng);
 
+  /// The values the last reset drew, in order and in Gymnasium's units: the 12 heights (m),
+  /// then the push's x and y (N).
+  [[nodiscard]] const std::vector<double>& reset_draws() const { return draws_; }
+
   /// Applies the engines' impulses for one step; `dispersion` are the two U(-1, 1)/SCALE draws
   /// of the step (drawn by the caller whether or not an engine fires).
   void fire(const Engines& engines, std::array<double, 2> dispersion);
 
-  /// Advances the world by one step of 1/50 s with 180 velocity and 60 position iterations.
-  void step() { world_->Step(kDt, kVelocityIterations, kPositionIterations); }
+  /// Advances the world by one step of 1/50 s with 180 velocity and 60 position iterations,
+  /// with 2.3's joint limits and contact order (box2d_v23.h).
+  void step();
 
   /// The lander body (valid after reset).
   [[nodiscard]] const b2Body& lander() const { return *lander_; }
@@ -87,14 +94,19 @@ class LunarLanderSim {
 
   void build_terrain(Rng& rng);
   void build_lander(Rng& rng);
+  // Draws U(lo, hi) from `rng` and records it in draws_.
+  double uniform(Rng& rng, double lo, double hi);
 
   ContactListener listener_;
+  ContactOrderV23 contact_order_;   // the world's contact filter; outlives world_
   std::unique_ptr<b2World> world_;  // owns every body and joint; destroyed before listener_
   b2Body* lander_ = nullptr;
   std::array<b2Body*, 2> legs_{};
+  std::array<b2RevoluteJoint*, 2> joints_{};
   std::array<bool, 2> leg_contact_{};
   bool game_over_ = false;
   std::array<double, kChunks> smooth_y_{};
+  std::vector<double> draws_;
 };
 
 }  // namespace aerl::box2d

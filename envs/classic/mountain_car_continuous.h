@@ -11,8 +11,9 @@ namespace aerl {
 ///
 /// Observation [position, velocity], action a force in [-1, 1]. The force is clipped to the box,
 /// while the action cost 0.1·a² uses the unclipped action, as Gymnasium does. The state is
-/// stored in float32 after every step (each step's arithmetic runs in double on the stored
-/// float32 values, as Gymnasium's NumPy code does). 999 steps, solved at 90.
+/// stored in float32 after every step, and each step rounds as Gymnasium's code does under
+/// NumPy 2: float32 arithmetic on the stored state and the action, cos in double; the first
+/// step after a reset runs on the unrounded float64 draw, as Gymnasium's. 999 steps, solved at 90.
 class MountainCarContinuous final : public Env {
  public:
   /// The car's state, stored in float32 as Gymnasium stores it.
@@ -38,7 +39,8 @@ class MountainCarContinuous final : public Env {
     double reward = 0.0;      ///< +100 on reaching the goal, minus 0.1·a² (unclipped a).
     bool terminated = false;  ///< The goal was reached.
   };
-  /// One step of the reference equations with action `a`; advances `state`.
+  /// One step of the reference equations with action `a` (a float32 value) from a stored
+  /// float32 state, rounded as Gymnasium under NumPy 2; advances `state`.
   static Outcome advance(State& state, double a);
 
   /// The current state.
@@ -52,6 +54,8 @@ class MountainCarContinuous final : public Env {
   void observe(std::span<float> observation) const;
 
   State state_;
+  double reset_position_ = 0.0;  // the reset draw, unrounded: Gymnasium's first step starts there
+  bool first_step_ = false;      // the next step is the first of the episode
 };
 
 }  // namespace aerl

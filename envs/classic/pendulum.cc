@@ -35,14 +35,17 @@ std::shared_ptr<const EnvSpec> Pendulum::make_spec() {
 }
 
 double Pendulum::advance(State& state, double u, double gravity) {
-  u = std::clamp(u, -kMaxTorque, kMaxTorque);
+  // The torque is float32, as Gymnasium's action; under NumPy 2 every product of it with a
+  // Python constant is float32 too (3·u and 0.001·u²), the rest is double.
+  const float torque = static_cast<float>(std::clamp(u, -kMaxTorque, kMaxTorque));
+  const float torque_cost = 0.001f * (torque * torque);
+  const float torque_accel = static_cast<float>(3.0 / (kMass * kLength * kLength)) * torque;
   const double th = state.theta;
   const double thdot = state.theta_dot;
   const double angle = normalize_angle(th);
-  const double cost = angle * angle + 0.1 * thdot * thdot + 0.001 * u * u;
+  const double cost = angle * angle + 0.1 * (thdot * thdot) + torque_cost;
 
-  double new_thdot =
-      thdot + (3.0 * gravity / (2.0 * kLength) * std::sin(th) + 3.0 / (kMass * kLength * kLength) * u) * kDt;
+  double new_thdot = thdot + (3.0 * gravity / (2.0 * kLength) * std::sin(th) + torque_accel) * kDt;
   new_thdot = std::clamp(new_thdot, -kMaxSpeed, kMaxSpeed);
   state.theta = th + new_thdot * kDt;
   state.theta_dot = new_thdot;
@@ -57,8 +60,9 @@ void Pendulum::observe(std::span<float> observation) const {
 
 void Pendulum::do_reset(std::uint64_t seed, std::span<float> observation) {
   Rng rng(seed);
-  state_.theta = rng.uniform(-std::numbers::pi, std::numbers::pi);
-  state_.theta_dot = rng.uniform(-1.0, 1.0);
+  // Gymnasium draws both in one uniform(-high, high) call: θ first, then θ̇.
+  state_.theta = record_draw(rng.uniform(-std::numbers::pi, std::numbers::pi));
+  state_.theta_dot = record_draw(rng.uniform(-1.0, 1.0));
   observe(observation);
 }
 

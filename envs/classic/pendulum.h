@@ -11,7 +11,9 @@ namespace aerl {
 ///
 /// Observation [cos θ, sin θ, θ̇] (float32), action a torque in [-2, 2]. An action outside the
 /// box is clipped to it before it drives the dynamics and the cost, as Gymnasium does. The state
-/// is kept in double, θ is not wrapped; 200 steps, never terminates, no reward threshold.
+/// is kept in double, θ is not wrapped; the torque's terms 3u and 0.001u² are float32, as NumPy 2
+/// computes a float32 action times a Python number. 200 steps, never terminates, no reward
+/// threshold.
 class Pendulum final : public Env {
  public:
   /// The pendulum's state: angle from upright (rad) and angular velocity (rad/s).

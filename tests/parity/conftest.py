@@ -41,7 +41,7 @@ def rollout(env_id: str, seed: int, actions: np.ndarray, episodes: int = 1) -> l
     with tempfile.TemporaryDirectory() as tmp:
         actions_csv = Path(tmp) / "actions.csv"
         with open(actions_csv, "w", newline="") as f:
-            w = csv.writer(f)
+            w = csv.writer(f, lineterminator="\n")
             w.writerow([f"action_{i}" for i in range(actions.shape[1])])
             for row in actions:
                 w.writerow([repr(float(np.float32(v))) for v in row])
@@ -82,6 +82,8 @@ class ReplayedDraws:
         return values[0] if size is None else values.reshape(size)
 
     def uniform(self, low=0.0, high=1.0, size=None):
+        if size is None and np.ndim(low) + np.ndim(high) > 0:
+            size = np.broadcast(np.asarray(low), np.asarray(high)).shape
         return self._take(size)
 
     def normal(self, loc=0.0, scale=1.0, size=None):

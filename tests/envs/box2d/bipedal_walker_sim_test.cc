@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -108,6 +110,11 @@ TEST(BipedalWalkerSimTest, WalkerHasGymnasiumsBodiesAndJoints) {
     EXPECT_TRUE(joint.IsMotorEnabled());
     EXPECT_FLOAT_EQ(joint.GetLowerLimit(), j % 2 == 0 ? -0.8f : -1.6f);
     EXPECT_FLOAT_EQ(joint.GetUpperLimit(), j % 2 == 0 ? 1.1f : -0.1f);
+    // pybox2d's reference angle: the hips start at 0 from the legs' ±0.05, the knees at 0.
+    const b2Body& parent = j % 2 == 0 ? hull : sim.leg(j - 1);
+    EXPECT_FLOAT_EQ(joint.GetReferenceAngle(), sim.leg(j).GetAngle() - parent.GetAngle());
+    EXPECT_NEAR(joint.GetReferenceAngle(), j % 2 == 0 ? (j == 0 ? -0.05 : 0.05) : 0.0, 1e-7);
+    EXPECT_FLOAT_EQ(joint.GetJointAngle(), 0.0f);
     const b2Body& segment = sim.leg(j);
     const double half_w = (j % 2 == 0 ? 1.0 : 0.8) * 4.0 / 30;
     EXPECT_NEAR(segment.GetMass(), 4.0 * half_w * 17.0 / 30, 1e-6);
@@ -208,6 +215,79 @@ TEST(BipedalWalkerSimTest, SettingMotorsWakesASleepingWalkerAsBox2D23Did) {
     EXPECT_TRUE(sim.leg(j).IsAwake()) << j;
     EXPECT_FLOAT_EQ(sim.joint(j).GetMotorSpeed(), (j % 2 == 0 ? 4.0f : -6.0f));
     EXPECT_FLOAT_EQ(sim.joint(j).GetMaxMotorTorque(), 40.0f);
+  }
+}
+
+TEST(BipedalWalkerSimTest, ResetRecordsTheTerrainsDrawsAndThePush) {
+  Sim sim;
+  for (const bool hardcore : {false, true}) {
+    for (std::uint64_t seed = 0; seed < 10; ++seed) {
+      Rng rng(seed);
+      sim.reset(rng, hardcore);
+      const std::vector<double>& draws = sim.reset_draws();
+      ASSERT_GT(draws.size(), 100u);
+      // The last one is the push (N); before it slopes in [-1, 1), stair coins in [0, 1) and
+      // integers (counters, obstacle kinds and sizes, all < 10). The parity test checks their
+      // number against Gymnasium's.
+      EXPECT_LE(std::abs(draws.back()), Sim::kInitialRandom);
+      for (std::size_t i = 0; i + 1 < draws.size(); ++i) {
+        const double d = draws[i];
+        EXPECT_TRUE(std::abs(d) < 1.0 || (d == std::floor(d) && d >= 1.0 && d < 10.0)) << d;
+      }
+      // The first is the start pad's counter, integers(5, 10).
+      EXPECT_TRUE(draws[0] >= 5.0 && draws[0] < 10.0 && draws[0] == std::floor(draws[0]));
+    }
+  }
+}
+
+TEST(BipedalWalkerSimTest, LimitsActOnlyWhereBox2D23SolvesThem) {
+  Sim sim;
+  Rng rng(0);
+  sim.reset(rng, false);
+  const std::vector<float> idle(4, 0.0f);
+  sim.set_motors(idle);
+  sim.step();
+  sim.step();
+  // The next step solves a joint's limit only if the joint starts it at or beyond a limit.
+  std::array<float, 4> angles{};
+  for (int j = 0; j < 4; ++j) angles[j] = sim.joint(j).GetJointAngle();
+  sim.step();
+  int inside = 0;
+  for (int j = 0; j < 4; ++j) {
+    const b2RevoluteJoint& joint = sim.joint(j);
+    const bool at_limit = angles[j] <= joint.GetLowerLimit() || angles[j] >= joint.GetUpperLimit();
+    EXPECT_EQ(joint.IsLimitEnabled(), at_limit) << "joint " << j << " at " << angles[j];
+    inside += !at_limit;
+  }
+  EXPECT_GT(inside, 0);
+  // A sleeping walker keeps its limits as they are (changing one would wake it).
+  for (b2Body* b = sim.world().GetBodyList(); b != nullptr; b = b->GetNext()) {
+    if (b->GetType() == b2_dynamicBody) b->SetAwake(false);
+  }
+  sim.step();
+  EXPECT_FALSE(sim.hull().IsAwake());
+}
+
+TEST(BipedalWalkerSimTest, ContactsOfAStepAreCreatedInBox2D23sOrder) {
+  // The walker starts over a terrain point, so after the first step each foot touches the edge
+  // on its left and the edge on its right. 2.3 creates a step's contacts sorted by proxy id
+  // (the left edge, built first, before the right one) and each body lists its newest first.
+  Sim sim;
+  Rng rng(3);
+  sim.reset(rng, false);
+  const std::vector<float> idle(4, 0.0f);
+  sim.set_motors(idle);
+  sim.step();
+  for (int leg = 1; leg < 4; leg += 2) {
+    std::vector<float> edge_x;
+    for (const b2ContactEdge* e = sim.leg(leg).GetContactList(); e != nullptr; e = e->next) {
+      const b2Fixture* terrain = e->other == &sim.leg(leg) ? nullptr : e->other->GetFixtureList();
+      ASSERT_NE(terrain, nullptr);
+      ASSERT_EQ(terrain->GetType(), b2Shape::e_edge);
+      edge_x.push_back(static_cast<const b2EdgeShape*>(terrain->GetShape())->m_vertex1.x);
+    }
+    ASSERT_GE(edge_x.size(), 2u) << "leg " << leg;
+    EXPECT_TRUE(std::is_sorted(edge_x.rbegin(), edge_x.rend())) << "leg " << leg;
   }
 }
 

@@ -82,13 +82,15 @@ TEST(BipedalWalkerHeuristicTest, FirstStepsFollowGymnasiumsGait) {
   EXPECT_FLOAT_EQ(a[0], static_cast<float>(0.5 * 0.9 * (1.1 - 0.5f)));
 }
 
-TEST(BipedalWalkerHeuristicTest, WalksForwardSteadily) {
+TEST(BipedalWalkerHeuristicTest, SomeWalksReachTheEndSteadily) {
+  // Gymnasium's heuristic has no notion of balance: on Gymnasium it falls on most terrains (62 ± 140
+  // over seeds 0..99 of the parity test); a walk that does not fall keeps a steady pace.
   BipedalWalker env;
   BipedalWalkerHeuristic h;
   std::vector<float> obs(24), action(4);
   double total = 0.0;
   int finished = 0;
-  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
     env.reset(seed, obs);
     h.reset(seed);
     double ret = 0.0;
@@ -101,11 +103,12 @@ TEST(BipedalWalkerHeuristicTest, WalksForwardSteadily) {
       if (env.elapsed_steps() % 100 == 0) x.push_back(env.sim().hull().GetPosition().x);
     } while (!r.terminated && !r.truncated);
     total += ret;
+    if (!r.terminated || r.reward == -100.0) continue;
+    ++finished;
     // Once under way (after its first 200 steps), every 100 steps take it 2 m further.
     for (std::size_t k = 3; k < x.size(); ++k) EXPECT_GT(x[k] - x[k - 1], 2.0) << seed << " " << k;
-    finished += r.terminated && r.reward > -100.0;
   }
-  EXPECT_GT(total / 5, 0.0);
+  EXPECT_GT(total / 20, 0.0);
   EXPECT_GE(finished, 3);
 }
 

@@ -81,7 +81,30 @@ TEST(LunarLanderSimTest, SceneHasGymnasiumsBodiesFiltersAndJoints) {
     EXPECT_FLOAT_EQ(joint.GetMotorSpeed(), static_cast<float>(0.3 * side));
     EXPECT_FLOAT_EQ(joint.GetLowerLimit(), side < 0 ? 0.4f : -0.9f);
     EXPECT_FLOAT_EQ(joint.GetUpperLimit(), side < 0 ? 0.9f : -0.4f);
+    // pybox2d's joint definition measures the joint angle from the bodies' initial relative
+    // angle, so the limits act on the leg's turn away from its ±0.05 start.
+    EXPECT_FLOAT_EQ(joint.GetReferenceAngle(), leg.GetAngle() - lander.GetAngle());
+    EXPECT_FLOAT_EQ(joint.GetJointAngle(), 0.0f);
   }
+}
+
+TEST(LunarLanderSimTest, ResetRecordsItsDrawsInGymnasiumsOrderAndUnits) {
+  Sim sim;
+  Rng rng(4);
+  sim.reset(rng);
+  const std::vector<double>& draws = sim.reset_draws();
+  ASSERT_EQ(draws.size(), 12u + 2u);
+  for (int i = 0; i < 12; ++i) {
+    EXPECT_GE(draws[i], 0.0);
+    EXPECT_LT(draws[i], Sim::kH / 2);
+  }
+  // The terrain is built from the recorded heights (the pad's five are overwritten).
+  EXPECT_DOUBLE_EQ(sim.terrain_heights()[1], 0.33 * (draws[0] + draws[1] + draws[2]));
+  for (int i = 12; i < 14; ++i) EXPECT_LE(std::abs(draws[i]), Sim::kInitialRandom);
+  // They are the generator's first 14 values in those units.
+  Rng again(4);
+  for (int i = 0; i < 12; ++i) EXPECT_EQ(draws[i], again.uniform(0.0, Sim::kH / 2)) << i;
+  for (int i = 12; i < 14; ++i) EXPECT_EQ(draws[i], again.uniform(-Sim::kInitialRandom, Sim::kInitialRandom));
 }
 
 TEST(LunarLanderSimTest, MainEngineImpulseIsAlongTheLanderAxis) {

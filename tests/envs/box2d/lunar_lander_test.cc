@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/policy.h"
+#include "envs/box2d/heuristics.h"
 
 namespace aerl {
 namespace {
@@ -151,6 +152,40 @@ TEST(LunarLanderTest, ActionsAreClippedAndHaveDeadZones) {
   // Just above the thresholds the engines fire at half power.
   EXPECT_NE(trajectory(env, 2, {0.01f, 0.0f}, 100), trajectory(env, 2, {0.0f, 0.0f}, 100));
   EXPECT_NE(trajectory(env, 2, {0.0f, 0.51f}, 100), trajectory(env, 2, {0.0f, 0.0f}, 100));
+}
+
+TEST(LunarLanderTest, DrawsAreTheResetsThenTwoDispersionValuesPerStep) {
+  LunarLander env;
+  std::vector<float> obs(8);
+  const std::vector<float> action{0.7f, -0.9f};
+  env.reset(3, obs);
+  // 12 heights and the push, then the reset's idle step's two dispersion values.
+  ASSERT_EQ(env.reset_draws().size(), 16u);
+  EXPECT_EQ(std::vector<double>(env.reset_draws().begin(), env.reset_draws().begin() + 14),
+            env.sim().reset_draws());
+  for (int t = 1; t <= 10; ++t) {
+    env.step(action, obs);
+    ASSERT_EQ(env.reset_draws().size(), 16u + 2u * t);
+    for (std::size_t i = 14; i < env.reset_draws().size(); ++i) EXPECT_LE(std::abs(env.reset_draws()[i]), 1.0);
+  }
+}
+
+TEST(LunarLanderTest, ALanderRestingOnItsLegsReadsHeightZero) {
+  // With the legs' reference angles as pybox2d sets them, a lander standing on the pad has its
+  // centre at LEG_DOWN above the pad: y = 0 (without them it sat 0.006 lower).
+  LunarLander env;
+  LunarLanderHeuristic heuristic;
+  std::vector<float> obs(8), action(2);
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    env.reset(seed, obs);
+    StepResult r;
+    do {
+      heuristic.act(obs, action);
+      r = env.step(action, obs);
+    } while (!r.terminated && !r.truncated);
+    ASSERT_EQ(r.reward, 100.0) << "seed " << seed;  // came to rest
+    EXPECT_NEAR(obs[1], 0.0f, 0.002f) << "seed " << seed;
+  }
 }
 
 TEST(LunarLanderTest, LeavingTheScreenSidewaysEndsWithMinus100) {

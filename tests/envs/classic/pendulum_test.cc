@@ -14,14 +14,16 @@ namespace aerl {
 namespace {
 
 // Gymnasium's Pendulum-v1 step written out again: the cost on the state before the step,
-// the angle wrapped with atan2 instead of a modulo.
+// the angle wrapped with atan2 instead of a modulo, and the torque terms in float32, as NumPy 2
+// evaluates a float32 action times a Python number.
 struct Reference {
   double th, thdot;
-  double step(double u) {
-    u = std::fmin(std::fmax(u, -2.0), 2.0);
+  double step(float u) {
+    u = std::fmin(std::fmax(u, -2.0f), 2.0f);
     const double wrapped = std::atan2(std::sin(th), std::cos(th));
-    const double reward = -(wrapped * wrapped + 0.1 * thdot * thdot + 0.001 * u * u);
-    double v = thdot + (3.0 * 10.0 / 2.0 * std::sin(th) + 3.0 * u) * 0.05;
+    const float torque_cost = 0.001f * (u * u);
+    const double reward = -(wrapped * wrapped + 0.1 * (thdot * thdot) + torque_cost);
+    double v = thdot + (3.0 * 10.0 / 2.0 * std::sin(th) + 3.0f * u) * 0.05;
     v = std::fmin(std::fmax(v, -8.0), 8.0);
     th += v * 0.05;
     thdot = v;
@@ -87,6 +89,8 @@ TEST(PendulumTest, ResetDrawsAngleAndSpeedUniformly) {
     min_th = std::min(min_th, s.theta), max_th = std::max(max_th, s.theta);
     min_v = std::min(min_v, s.theta_dot), max_v = std::max(max_v, s.theta_dot);
     ASSERT_FLOAT_EQ(obs[0], static_cast<float>(std::cos(s.theta)));
+    // Recorded as Gymnasium draws them: one uniform(-high, high) call for [θ, θ̇].
+    ASSERT_EQ(env.reset_draws(), (std::vector<double>{s.theta, s.theta_dot}));
   }
   EXPECT_GE(min_th, -std::numbers::pi);
   EXPECT_LT(max_th, std::numbers::pi);
