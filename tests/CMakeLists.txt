@@ -33,7 +33,7 @@ aerl_add_test(core_test
 aerl_add_test(mlp_test SOURCES core/mlp_test.cc LIBS aerl_core LABELS unit)
 aerl_add_test(envs_test
   SOURCES envs/classic/mountain_car_continuous_test.cc envs/classic/pendulum_test.cc
-          envs/registry_test.cc
+          envs/golden_test.cc envs/registry_test.cc
   LIBS aerl_envs LABELS unit)
 aerl_add_test(algos_test
   SOURCES algos/actor_critic_test.cc algos/aerl_test.cc algos/erl_test.cc algos/presets_test.cc
@@ -55,5 +55,5 @@ aerl_add_test(bullet_test
   SOURCES envs/bullet/mjcf_loader_test.cc envs/bullet/multibody_world_test.cc
           envs/bullet/locomotion_task_test.cc envs/bullet/hopper_test.cc envs/bullet/walker2d_test.cc
           envs/bullet/half_cheetah_test.cc envs/bullet/fluid_drag_test.cc envs/bullet/ant_test.cc
-          envs/bullet/swimmer_test.cc
+          envs/bullet/swimmer_test.cc envs/bullet/golden_test.cc
   LIBS aerl_envs LABELS unit)

@@ -3,13 +3,17 @@
      becomes a floating base; here the free joint says so) and starts 0.75 m up. Masses follow
      from the geoms at 1000 kg/m3 (PyBullet ignores the density 5 of the MuJoCo model): the torso
      sphere alone weighs 65 kg. The legs touch only the ground (conaffinity 0). Motor gears are
-     PyBullet's power 2.5 x power_coef 100, in PyBullet's joint order (the order of the bodies). -->
+     PyBullet's power 2.5 x power_coef 100, in PyBullet's joint order (the order of the bodies).
+     The ankle axes (+-1, 1, 0) are kept unnormalised, as PyBullet hands them to btMultiBody: each
+     ankle has twice the generalised inertia of a unit axis (MuJoCo normalises them).
+     limited and ctrllimited are explicit, so MuJoCo (with or without autolimits) and our loader
+     (PyBullet's rules) read the same limits. -->
 <mujoco model="ant">
   <compiler angle="degree" coordinate="local" inertiafromgeom="true"/>
   <default>
     <joint limited="true" armature="1" damping="1"/>
     <geom type="capsule" size="0.08" friction="1.5 0.1 0.1" contype="1" conaffinity="0" condim="3"/>
-    <motor ctrlrange="-1 1" gear="250"/>
+    <motor ctrllimited="true" ctrlrange="-1 1" gear="250"/>
   </default>
   <worldbody>
     <body name="torso" pos="0 0 0.75">

@@ -1,15 +1,18 @@
 <!-- HalfCheetah for HalfCheetahBulletEnv-v0: the morphology, sizes, joint ranges and friction of
      PyBullet's half_cheetah. Each leg capsule is placed by its centre and an angle about y; as in
      PyBullet's import, such a body's centre of mass is its origin (the joint), not the capsule's
-     centre. Both feet weigh 10 kg (PyBullet's file sets <inertial mass="10"/> on them); the other
+     centre. Both feet weigh 10 kg (PyBullet's file sets <inertial mass="10"/> on them; here with the
+     pos="0 0 0" MuJoCo requires, their body origins, where PyBullet puts their COMs); the other
      masses follow from the capsules (1000 kg/m3). Joint stiffness and damping of the MuJoCo model
-     are not simulated (PyBullet ignores them). Motor gears are PyBullet's power 0.90 x power_coef. -->
+     are not simulated (PyBullet ignores them). Motor gears are PyBullet's power 0.90 x power_coef.
+     limited and ctrllimited are explicit, so MuJoCo (with or without autolimits) and our loader
+     (PyBullet's rules) read the same limits. -->
 <mujoco model="half_cheetah">
   <compiler angle="radian" coordinate="local" inertiafromgeom="true"/>
   <default>
     <joint limited="true" armature="0.1" damping="0.01"/>
     <geom type="capsule" friction="0.8 0.1 0.1" contype="1" conaffinity="0" condim="3"/>
-    <motor ctrlrange="-1 1"/>
+    <motor ctrllimited="true" ctrlrange="-1 1"/>
   </default>
   <worldbody>
     <body name="torso" pos="0 0 0.7">
@@ -27,7 +30,7 @@
           <body name="bfoot" pos="-0.28 0 -0.14">
             <joint name="bfoot" axis="0 1 0" range="-0.4 0.785" stiffness="120" damping="3"/>
             <geom name="bfoot" pos="0.03 0 -0.097" axisangle="0 1 0 -0.27" size="0.046 0.094"/>
-            <inertial mass="10"/>
+            <inertial pos="0 0 0" mass="10"/>
           </body>
         </body>
       </body>
@@ -40,7 +43,7 @@
           <body name="ffoot" pos="0.13 0 -0.18">
             <joint name="ffoot" axis="0 1 0" range="-3.1 -0.3" stiffness="60" damping="1.5"/>
             <geom name="ffoot" pos="0.045 0 -0.07" axisangle="0 1 0 -0.6" size="0.046 0.07"/>
-            <inertial mass="10"/>
+            <inertial pos="0 0 0" mass="10"/>
           </body>
         </body>
       </body>

@@ -1,13 +1,15 @@
 <!-- Hopper for HopperBulletEnv-v0: the morphology, sizes, joint ranges and friction of PyBullet's
      hopper, in local coordinates. Every body frame sits at the world origin in the reference pose,
      so that the planar root joints pivot at ground level as in PyBullet. Masses follow from the
-     capsules (1000 kg/m3). Motor gears are PyBullet's power 0.75 x power_coef 100. -->
+     capsules (1000 kg/m3). Motor gears are PyBullet's power 0.75 x power_coef 100.
+     limited and ctrllimited are explicit, so MuJoCo (with or without autolimits) and our loader
+     (PyBullet's rules) read the same limits. -->
 <mujoco model="hopper">
   <compiler angle="degree" coordinate="local" inertiafromgeom="true"/>
   <default>
     <joint limited="true" damping="1" armature="1"/>
     <geom type="capsule" friction="0.8 0.1 0.1" contype="1" conaffinity="1" condim="1"/>
-    <motor ctrlrange="-1 1"/>
+    <motor ctrllimited="true" ctrlrange="-1 1"/>
   </default>
   <worldbody>
     <body name="torso">

@@ -2,13 +2,15 @@
      PyBullet's walker2d, in local coordinates, body frames at the world origin in the reference
      pose (the planar root joints pivot at ground level, as in PyBullet). The legs do not collide
      with each other (conaffinity 0), only with the ground. Masses follow from the capsules
-     (1000 kg/m3). Motor gears are PyBullet's power 0.40 x power_coef (100; feet 30). -->
+     (1000 kg/m3). Motor gears are PyBullet's power 0.40 x power_coef (100; feet 30).
+     limited and ctrllimited are explicit, so MuJoCo (with or without autolimits) and our loader
+     (PyBullet's rules) read the same limits. -->
 <mujoco model="walker2d">
   <compiler angle="degree" coordinate="local" inertiafromgeom="true"/>
   <default>
     <joint limited="true" damping="0.1" armature="0.01"/>
     <geom type="capsule" friction="0.8 0.1 0.1" contype="1" conaffinity="0" condim="3" density="1000"/>
-    <motor ctrlrange="-1 1"/>
+    <motor ctrllimited="true" ctrlrange="-1 1"/>
   </default>
   <worldbody>
     <body name="torso">

@@ -92,17 +92,18 @@ bool LocomotionEnv::observe(std::span<float> observation) {
     observation[8 + 2 * k + 1] = joint_speeds_[k];
   }
 
-  // Torso pose and the parts' mean position (the floor's origin counts as one part).
-  const btTransform torso = w.com_transform(torso_);
-  const btVector3 velocity = w.com_velocity(torso_);
+  // Torso pose and the parts' mean position (the floor's origin counts as one part), as PyBullet
+  // reports them: link poses as cached when the last substep began.
+  const btTransform torso = w.reported_com_transform(torso_);
+  const btVector3 velocity = w.reported_com_velocity(torso_);
   double sum_x = 0.0, sum_y = 0.0;
   for (std::size_t b = 0; b < w.bodies().size(); ++b) {
-    const btVector3 p = w.com_transform(static_cast<int>(b)).getOrigin();
+    const btVector3 p = w.reported_com_transform(static_cast<int>(b)).getOrigin();
     sum_x += p.x();
     sum_y += p.y();
   }
   for (std::size_t j = 0; j < w.joints().size(); ++j) {
-    const btVector3 p = w.joint_pivot(static_cast<int>(j));
+    const btVector3 p = w.reported_joint_pivot(static_cast<int>(j));
     sum_x += p.x();
     sum_y += p.y();
   }
@@ -143,10 +144,11 @@ void LocomotionEnv::do_reset(std::uint64_t seed, std::span<float> observation) {
   Rng rng(seed);
   MultibodyWorld& w = world();
   w.reset();
+  // As PyBullet: one U(-0.1, 0.1) position per actuated joint, in action order, at rest.
   for (int k = 0; k < actuated_joints(); ++k)
-    w.set_joint_state(actuated_joint(k), rng.uniform(-0.1, 0.1), 0.0);
+    w.set_joint_state(actuated_joint(k), record_draw(rng.uniform(-0.1, 0.1)), 0.0);
   std::fill(feet_contact_.begin(), feet_contact_.end(), 0.0f);
-  initial_z_ = w.com_transform(torso_).getOrigin().z();
+  initial_z_ = w.reported_com_transform(torso_).getOrigin().z();
   observe(observation);
   potential_ = -distance_ / w.settings().control_dt;
   terms_ = {};

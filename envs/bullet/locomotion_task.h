@@ -34,12 +34,17 @@ struct WalkerConfig {
 /// reset; sin and cos of the heading error to the target (1000, 0); 0.3 × the torso's COM velocity
 /// turned by -yaw; roll; pitch; per actuated joint 2(q - mid)/(upper - lower) and 0.1·q̇; then each
 /// foot's ground contact of the *previous* step, as PyBullet computes it after the observation.
+/// Poses are those PyBullet reports (MultibodyWorld::reported_com_transform): a link's as Bullet
+/// cached it when the last substep began, so a torso that is a link (the planar robots) and every
+/// part but a floating base are one substep old; joint states are current.
 /// Reward: alive + progress + electricity + joints-at-limit, with progress the change of
 /// -distance/dt, distance from the target to the mean (x, y) of the robot's parts (every body's
 /// COM, every joint's pivot and, as PyBullet counts it, the ground plane's origin); electricity
 /// -2·mean(|a·0.1q̇|) - 0.1·mean(a²) on the unclipped action; joints-at-limit -0.1 per joint with
 /// |normalised q| > 0.99. Actions are clipped to [-1, 1] for the torques only. An episode
 /// terminates when the robot's alive bonus is negative (unless the robot never terminates early).
+/// Reset: each actuated joint, in action order (PyBullet's ordered_joints), at U(-0.1, 0.1) and at
+/// rest; reset_draws() lists those values in that order.
 /// A state that is not finite or beyond 1e4 m or 1e3 m/s (rad/s) gives a NaN observation, which
 /// the framework truncates with Truncation::non_finite; such steps are counted (bad_states()).
 /// (Bullet itself clamps every joint and base velocity coordinate to ±100.)

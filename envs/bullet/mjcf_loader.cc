@@ -45,6 +45,11 @@ const std::map<std::string_view, std::set<std::string_view>> kIgnoredAttributes 
 /// Elements accepted and skipped whole (with their attributes and children).
 const std::set<std::string_view> kIgnoredElements = {"option", "size", "site", "light", "camera"};
 
+/// The precision PyBullet's importer reads a number in: the components of vectors and lists
+/// (positions, orientations, axes, fromto, capsule and box sizes, ranges, frictions) go through
+/// single-precision arrays, a sphere's radius and a mass are read as doubles.
+enum class Precision { single, full };
+
 /// Where an attribute's value came from: the element itself or a default class.
 struct Value {
   const char* text = nullptr;
@@ -146,7 +151,8 @@ class Parser {
   }
 
   std::vector<double> numbers(const Value& v, const char* name, std::size_t min_count,
-                              std::size_t max_count) const {
+                              std::size_t max_count,
+                              Precision precision = Precision::single) const {
     std::vector<double> out;
     const char* p = v.text;
     while (true) {
@@ -159,7 +165,7 @@ class Parser {
         fail(v.line,
              std::string("attribute '") + name + "' = '" + v.text + "' is not a list of numbers");
       }
-      out.push_back(x);
+      out.push_back(precision == Precision::single ? static_cast<float>(x) : x);
       p = end;
     }
     if (out.size() < min_count || out.size() > max_count) {
@@ -178,13 +184,19 @@ class Parser {
   }
 
   int integer(const Value& v, const char* name) const {
-    const auto x = numbers(v, name, 1, 1);
+    const auto x = numbers(v, name, 1, 1, Precision::full);
     if (x[0] != std::floor(x[0]))
       fail(v.line, std::string("attribute '") + name + "' must be an integer");
     return static_cast<int>(x[0]);
   }
 
   double angle(double a) const { return degrees_ ? a * std::numbers::pi / 180.0 : a; }
+
+  // A hinge limit in radians, converted from degrees as PyBullet does: in single precision.
+  double limit_angle(double a) const {
+    if (!degrees_) return a;
+    return static_cast<float>(a) * static_cast<float>(std::numbers::pi) / 180.0f;
+  }
 
   // Orientation from quat (w x y z), euler (xyz, moving axes) or axisangle; at most one of them.
   btQuaternion orientation(const XMLElement* e, const std::string& cls, bool with_defaults) const {
@@ -323,7 +335,7 @@ class Parser {
       if (!size.text) fail(g.line, "geom needs a 'size'");
       switch (g.type) {
         case GeomType::sphere:
-          g.radius = numbers(size, "size", 1, 1)[0];
+          g.radius = numbers(size, "size", 1, 1, Precision::full)[0];
           break;
         case GeomType::box:
           g.half_extents = vec3(size, "size");
@@ -371,20 +383,25 @@ class Parser {
     if (const Value p = value(e, cls, "pos"); p.text) j.pos = vec3(p, "pos");
     if (const Value a = value(e, cls, "axis"); a.text) {
       j.axis = vec3(a, "axis");
+      // Kept as written, as PyBullet hands it to btMultiBody (which does not normalise it).
       if (j.axis.length() < 1e-9) fail(a.line, "joint axis is zero");
-      j.axis.normalize();
     }
+    // PyBullet limits a joint only where it reads limited="true" (MuJoCo 2.3.3 and later also
+    // where a range is given): a range needs an explicit limited, so both read the file alike.
     const Value range = value(e, cls, "range");
     const Value limited = value(e, cls, "limited");
-    const std::string_view lim = limited.text ? limited.text : "auto";
-    if (lim != "true" && lim != "false" && lim != "auto")
-      fail(limited.line, "limited must be true, false or auto");
-    j.limited = lim == "true" || (lim == "auto" && range.text != nullptr);
+    if (limited.text) {
+      const std::string_view lim = limited.text;
+      if (lim != "true" && lim != "false") fail(limited.line, "limited must be true or false");
+      j.limited = lim == "true";
+    } else if (range.text) {
+      fail(j.line, "joint has 'range' but not 'limited' (say limited=\"true\" or \"false\")");
+    }
     if (j.limited) {
       if (!range.text) fail(j.line, "limited joint without 'range'");
       const auto r = numbers(range, "range", 2, 2);
-      j.lower = j.type == JointType::hinge ? angle(r[0]) : r[0];
-      j.upper = j.type == JointType::hinge ? angle(r[1]) : r[1];
+      j.lower = j.type == JointType::hinge ? limit_angle(r[0]) : r[0];
+      j.upper = j.type == JointType::hinge ? limit_angle(r[1]) : r[1];
       if (!(j.lower < j.upper)) fail(range.line, "joint range needs lower < upper");
     }
     return j;
@@ -481,7 +498,7 @@ class Parser {
     bool mass_given = false;
     if (const char* p = c->Attribute("pos")) b.com = vec3({p, c->GetLineNum()}, "pos");
     if (const char* m = c->Attribute("mass")) {
-      b.mass = numbers({m, c->GetLineNum()}, "mass", 1, 1)[0];
+      b.mass = numbers({m, c->GetLineNum()}, "mass", 1, 1, Precision::full)[0];
       if (b.mass < 0.0) fail(c->GetLineNum(), "mass must not be negative");
       mass_given = true;
     }
@@ -507,17 +524,24 @@ class Parser {
       const Value joint = value(c, cls, "joint");
       if (!joint.text) fail(c->GetLineNum(), "motor without 'joint'");
       m.joint = joint.text;
-      if (const Value g = value(c, cls, "gear"); g.text) m.gear = numbers(g, "gear", 1, 1)[0];
-      if (const Value r = value(c, cls, "ctrlrange"); r.text) {
-        const auto x = numbers(r, "ctrlrange", 2, 2);
-        if (!(x[0] < x[1])) fail(r.line, "ctrlrange needs lower < upper");
+      if (const Value g = value(c, cls, "gear"); g.text)
+        m.gear = numbers(g, "gear", 1, 1, Precision::full)[0];
+      const Value range = value(c, cls, "ctrlrange");
+      if (range.text) {
+        const auto x = numbers(range, "ctrlrange", 2, 2, Precision::full);
+        if (!(x[0] < x[1])) fail(range.line, "ctrlrange needs lower < upper");
         m.ctrl_low = x[0];
         m.ctrl_high = x[1];
       }
-      if (const Value l = value(c, cls, "ctrllimited"); l.text && !is_true(l.text)) {
-        fail(l.line, "unsupported ctrllimited='" + std::string(l.text) +
-                         "' (controls are always clipped to ctrlrange)");
+      // Controls are always clipped: a ctrlrange needs an explicit ctrllimited="true", as MuJoCo
+      // before 2.3.3 requires (PyBullet ignores both).
+      const Value limited = value(c, cls, "ctrllimited");
+      if (limited.text && !is_true(limited.text)) {
+        fail(limited.line, "unsupported ctrllimited='" + std::string(limited.text) +
+                               "' (controls are always clipped to ctrlrange)");
       }
+      if (range.text && !limited.text)
+        fail(c->GetLineNum(), "motor has 'ctrlrange' but not ctrllimited=\"true\"");
       motor_lines_.push_back(c->GetLineNum());
       model_.motors.push_back(std::move(m));
     }

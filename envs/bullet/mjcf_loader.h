@@ -7,7 +7,7 @@
 /// axisangle childclass>`, geoms `sphere`, `capsule` and `cylinder` (by `fromto` or by `size` +
 /// frame), `box`, `plane` (world body only), joints `hinge`, `slide`, `free` (root body only),
 /// bodies without joints, `<inertial pos mass [diaginertia]>` and `<actuator><motor joint gear
-/// ctrlrange>`.
+/// ctrllimited ctrlrange>`.
 ///
 /// Rules taken from PyBullet's MJCF importer:
 /// - a body without `mass` in `<inertial>` weighs 1000 kg/m³ × the volume of its geoms (capsule:
@@ -17,7 +17,20 @@
 /// - its inertia is the one Bullet computes for its collision shape (multibody_world.h);
 /// - a body's friction, contype and conaffinity are those of its last geom; friction is the first
 ///   `friction` value (the torsional and rolling ones need condim > 3, which is refused);
-/// - defaults: friction 0.5, contype 1, conaffinity 1, angles in degrees.
+/// - defaults: friction 0.5, contype 1, conaffinity 1, angles in degrees;
+/// - numbers are read in PyBullet's precision: the components of vectors and lists (positions,
+///   orientations, axes, fromto, capsule, cylinder and box sizes, joint ranges, frictions) in
+///   single precision, a sphere's radius and a mass in double; a hinge range in degrees is
+///   converted to radians in single precision;
+/// - a joint axis is kept as written, not normalised;
+/// - a joint is limited only where `limited="true"` (its own or its default class's). PyBullet
+///   reads nothing else as limited, while MuJoCo (2.3.3 and later, autolimits) also limits a joint
+///   with a `range`: a `range` without `limited` is refused, and so is `limited="auto"`, so that
+///   both read every accepted file alike.
+///
+/// Motors (PyBullet ignores actuators; the locomotion tasks take their gears from PyBullet's
+/// power × power_coef): controls are clipped to `ctrlrange` ([-1, 1] without one), which needs an
+/// explicit `ctrllimited="true"`, as MuJoCo without autolimits requires.
 ///
 /// Knowingly ignored attributes (accepted, no effect, as in PyBullet): see kIgnoredAttributes in
 /// mjcf_loader.cc: joint damping, stiffness, armature, ref, frictionloss and solver parameters;
@@ -74,11 +87,14 @@ struct Joint {
   std::string name;                   ///< Name (unique in the model).
   JointType type = JointType::hinge;  ///< Hinge (rad) or slide (m).
   btVector3 pos{0, 0, 0};             ///< Pivot in the body frame.
-  btVector3 axis{0, 0, 1};            ///< Unit axis in the body frame.
-  bool limited = false;               ///< Whether [lower, upper] is enforced.
-  double lower = 0.0;                 ///< Lower limit (rad or m).
-  double upper = 0.0;                 ///< Upper limit (rad or m).
-  int line = 0;                       ///< Line in the model file.
+  /// Axis in the body frame, as written: not normalised (PyBullet's rule; a hinge whose axis has
+  /// length L has L² times the generalised inertia and L times the joint-space speed of one with
+  /// the unit axis, and a slide moves L·q).
+  btVector3 axis{0, 0, 1};
+  bool limited = false;  ///< Whether [lower, upper] is enforced.
+  double lower = 0.0;    ///< Lower limit (rad or m).
+  double upper = 0.0;    ///< Upper limit (rad or m).
+  int line = 0;          ///< Line in the model file.
 };
 
 /// A body: its frame relative to its parent, its joints, geoms and mass.

@@ -12,6 +12,7 @@
 #include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <cstdio>
@@ -158,7 +159,7 @@ struct MultibodyWorld::Dynamics {
     pairs.setOverlapFilterCallback(&filter);
   }
   ~Dynamics() {
-    for (auto& c : limits) world.removeMultiBodyConstraint(c.get());
+    for (auto& c : constraints) world.removeMultiBodyConstraint(c.get());
     if (body) world.removeMultiBody(body.get());
     for (auto& c : colliders) world.removeCollisionObject(c.get());
     for (auto& s : statics) world.removeCollisionObject(s.get());
@@ -185,7 +186,7 @@ struct MultibodyWorld::Dynamics {
   btMultiBodyDynamicsWorld world;
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
-  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;  // limits, then idle motors
   std::vector<std::unique_ptr<btCollisionShape>> static_shapes;
   std::vector<std::unique_ptr<btCollisionObject>> statics;
   btAlignedObjectArray<btQuaternion> scratch_q;
@@ -349,7 +350,7 @@ void MultibodyWorld::reset() {
   add_static_world();
   add_multibody();
   add_colliders();
-  add_joint_limits();
+  add_joint_constraints();
   Dynamics& d = *dynamics_;
   d.body->forwardKinematics(d.scratch_q, d.scratch_m);
   d.body->updateCollisionObjectWorldTransforms(d.scratch_q, d.scratch_m);
@@ -372,6 +373,9 @@ void MultibodyWorld::configure_world() {
   solver.m_warmstartingFactor = 0.1;
   solver.m_leastSquaresResidualThreshold = 1e-7;
   world.getDispatchInfo().m_deterministicOverlappingPairs = true;
+  // PyBullet's physics server sets Bullet's process-wide broadphase margin (AABBs grown by 0.05 m
+  // by default) to 0; it decides when pairs, and so contact manifolds, come and go.
+  gDbvtMargin = 0.0;
   world.setInternalTickCallback(&MultibodyWorld::before_substep, this, true);
 }
 
@@ -432,18 +436,35 @@ void MultibodyWorld::add_colliders() {
   Dynamics& d = *dynamics_;
   btMultiBody& mb = *d.body;
   const bool fixed_base = links_[0].kind == LinkPlan::Kind::fixed_base;
+  std::vector<int> link_body(links_.size(), -1);  // per link + 1: its body with geoms, or -1
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
-    if (body_shape_[b] == nullptr) continue;
-    const int link = bodies_[b].link;
-    const mjcf::Geom& last = model_->bodies[b].geoms.back();
+    if (body_shape_[b] != nullptr) link_body[bodies_[b].link + 1] = static_cast<int>(b);
+  }
+  // As PyBullet, in link order and one per link: a link without geoms (a massless joint link)
+  // gets an empty collider too. It never touches anything, but it puts the link, and so the
+  // constraints on its joint, in the robot's simulation island (a constraint whose links have no
+  // collider is in none, and the world's sort then orders the solver's rows differently).
+  for (int link = -1; link < mb.getNumLinks(); ++link) {
+    const int b = link_body[link + 1];
+    const bool is_static = link == -1 && fixed_base;
     auto collider = std::make_unique<btMultiBodyLinkCollider>(&mb, link);
-    collider->setCollisionShape(body_shape_[b]);
-    collider->setFriction(last.friction);
+    int group = is_static ? btBroadphaseProxy::StaticFilter : btBroadphaseProxy::DefaultFilter;
+    int mask = is_static ? btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter
+                         : btBroadphaseProxy::AllFilter;
+    if (b >= 0) {
+      const mjcf::Geom& last = model_->bodies[b].geoms.back();
+      collider->setCollisionShape(body_shape_[b]);
+      collider->setFriction(last.friction);
+      group = last.contype;
+      mask = last.conaffinity;
+    } else {
+      collider->setCollisionShape(&empty_shape_);
+    }
     collider->setRestitution(0.0);
-    if (link == -1 && fixed_base)
+    if (is_static)
       collider->setCollisionFlags(collider->getCollisionFlags() |
                                   btCollisionObject::CF_STATIC_OBJECT);
-    d.world.addCollisionObject(collider.get(), last.contype, last.conaffinity);
+    d.world.addCollisionObject(collider.get(), group, mask);
     if (link == -1) {
       mb.setBaseCollider(collider.get());
     } else {
@@ -453,14 +474,22 @@ void MultibodyWorld::add_colliders() {
   }
 }
 
-void MultibodyWorld::add_joint_limits() {
+void MultibodyWorld::add_joint_constraints() {
   Dynamics& d = *dynamics_;
   for (const JointInfo& j : joints_) {
     if (!j.limited) continue;
     auto limit =
         std::make_unique<btMultiBodyJointLimitConstraint>(d.body.get(), j.link, j.lower, j.upper);
     d.world.addMultiBodyConstraint(limit.get());
-    d.limits.push_back(std::move(limit));
+    d.constraints.push_back(std::move(limit));
+  }
+  // PyBullet's idle joint motors (force 0) after the limits: they apply nothing, but the world
+  // sorts its constraints (an unstable quicksort), so they decide the order the solver visits the
+  // limits in, and with 5 iterations the order moves the result.
+  for (const JointInfo& j : joints_) {
+    auto motor = std::make_unique<btMultiBodyJointMotor>(d.body.get(), j.link, 0, 0.0, 0.0);
+    d.world.addMultiBodyConstraint(motor.get());
+    d.constraints.push_back(std::move(motor));
   }
 }
 
@@ -548,6 +577,27 @@ btVector3 MultibodyWorld::com_velocity(int b) const {
 
 btVector3 MultibodyWorld::joint_pivot(int j) const {
   return dynamics_->body->localPosToWorld(joints_.at(j).link, joint_pivot_local_[j]);
+}
+
+btTransform MultibodyWorld::reported_com_transform(int b) const {
+  const btMultiBody& mb = *dynamics_->body;
+  const int link = bodies_.at(b).link;
+  if (link == -1) return mb.getBaseWorldTransform();
+  return mb.getLink(link).m_cachedWorldTransform;
+}
+
+btVector3 MultibodyWorld::reported_com_velocity(int b) const {
+  const btMultiBody& mb = *dynamics_->body;
+  const int link = bodies_.at(b).link;
+  if (link == -1) return mb.getBaseVel();
+  std::vector<btVector3> omega(mb.getNumLinks() + 1), vel(mb.getNumLinks() + 1);
+  mb.compTreeLinkVelocities(omega.data(), vel.data());
+  return mb.getLink(link).m_cachedWorldTransform.getBasis() * vel[link + 1];
+}
+
+btVector3 MultibodyWorld::reported_joint_pivot(int j) const {
+  const btMultiBody& mb = *dynamics_->body;
+  return mb.getLink(joints_.at(j).link).m_cachedWorldTransform * joint_pivot_local_[j];
 }
 
 btMultiBody* MultibodyWorld::multibody() const { return dynamics_->body.get(); }

@@ -3,6 +3,7 @@
 /// ground plane, set up as PyBullet's locomotion scene: the engine-facing half of every Bullet
 /// task; the task logic sits on top of it (locomotion_task.h).
 
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
@@ -60,11 +61,18 @@ struct JointInfo {
 ///   base, a root body without joints a fixed one;
 /// - inertia: Bullet's calculateLocalInertia of the body's collision shape (the shape itself
 ///   when it is one geom at the COM, else the compound of its geoms: a box approximation);
-/// - limited joints get a btMultiBodyJointLimitConstraint; no joint motors (torque control);
+/// - joint axes as the model gives them, not normalised (PyBullet's importer passes them on);
+/// - limited joints get a btMultiBodyJointLimitConstraint, then every joint an idle
+///   btMultiBodyJointMotor (force 0, as PyBullet's after its torque-control setup): they apply
+///   nothing, but the world sorts its constraints with an unstable quicksort, so they fix the
+///   order in which the solver's 5 iterations visit the limits, which moves the result;
 /// - collisions: group = contype, mask = conaffinity of the body's last geom, a pair collides when
 ///   either group/mask test passes (MuJoCo's and PyBullet's rule); self-collision on, except
-///   between a link and any of its ancestors; the ground collides with everything;
-/// - gravity, PyBullet's solver settings (WorldSettings), deterministic pair order.
+///   between a link and any of its ancestors; the ground collides with everything; every link has
+///   a collider, an empty one when it has no geoms (PyBullet's massless links: it never touches
+///   anything but puts its joint's constraints in the robot's simulation island);
+/// - gravity, PyBullet's solver settings (WorldSettings), deterministic pair order, and Bullet's
+///   process-wide broadphase margin gDbvtMargin set to 0 as PyBullet's physics server sets it.
 /// reset() rebuilds every Bullet object (not the shapes) so that no contact cache, warm start or
 /// broadphase history survives from an earlier episode: the same actions give the same episode.
 class MultibodyWorld {
@@ -110,6 +118,17 @@ class MultibodyWorld {
   [[nodiscard]] btVector3 com_velocity(int b) const;
   /// World position of joint `j`'s pivot, carried by the moving side.
   [[nodiscard]] btVector3 joint_pivot(int j) const;
+  /// Body `b`'s COM frame as PyBullet's getLinkState and getBasePositionAndOrientation report it:
+  /// for a link, the pose btMultiBody::forwardKinematics cached when the last substep began (one
+  /// substep old after a step, current after reset or set_joint_state); for the base, its pose.
+  [[nodiscard]] btTransform reported_com_transform(int b) const;
+  /// Body `b`'s COM velocity as PyBullet reports it (getLinkState with computeLinkVelocity): the
+  /// current velocity in the link's frame turned by the cached orientation; for the base, its
+  /// velocity.
+  [[nodiscard]] btVector3 reported_com_velocity(int b) const;
+  /// Joint `j`'s pivot on the cached pose of its link (where PyBullet reports the massless link
+  /// that follows the joint).
+  [[nodiscard]] btVector3 reported_joint_pivot(int j) const;
   /// Whether body `b` had a contact point with the ground (any static world geom) after the last
   /// step.
   [[nodiscard]] bool touches_ground(int b) const { return ground_contact_[b]; }
@@ -145,10 +164,11 @@ class MultibodyWorld {
   void add_static_world();
   /// Builds the btMultiBody from the link plan and adds it to the world.
   void add_multibody();
-  /// Adds one collider per body with geoms (friction, group and mask of its last geom).
+  /// Adds one collider per link: its body's shape (friction, group and mask of its last geom), or
+  /// the empty shape for a link without geoms.
   void add_colliders();
-  /// Adds a limit constraint per limited joint.
-  void add_joint_limits();
+  /// Adds a limit constraint per limited joint, then an idle motor per joint.
+  void add_joint_constraints();
 
   /// Records which bodies touch a static world object after a step.
   void update_ground_contacts();
@@ -162,6 +182,7 @@ class MultibodyWorld {
   std::vector<LinkPlan> links_;                            // links_[0] is the base
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;  // owned, shared by every rebuild
   std::vector<btCollisionShape*> body_shape_;              // per body, null when it has no geom
+  btCompoundShape empty_shape_;                            // the collider of a link without geoms
   std::vector<btVector3> joint_pivot_local_;               // per joint, in its link's COM frame
   std::vector<char> ground_contact_;
   SubstepHook hook_;

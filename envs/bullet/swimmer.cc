@@ -62,8 +62,8 @@ void Swimmer::do_reset(std::uint64_t seed, std::span<float> observation) {
   // As Gymnasium: every position, then every velocity, plus U(-0.1, 0.1).
   const int n = static_cast<int>(w.joints().size());
   std::vector<double> q(n);
-  for (double& x : q) x = rng.uniform(-0.1, 0.1);
-  for (int j = 0; j < n; ++j) w.set_joint_state(j, q[j], rng.uniform(-0.1, 0.1));
+  for (double& x : q) x = record_draw(rng.uniform(-0.1, 0.1));
+  for (int j = 0; j < n; ++j) w.set_joint_state(j, q[j], record_draw(rng.uniform(-0.1, 0.1)));
   observe(observation);
 }
 

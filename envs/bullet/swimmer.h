@@ -17,7 +17,9 @@ namespace aerl {
 /// 0.04 s = 4 substeps of 0.01 s (MuJoCo's timestep and frame skip), no btMultiBody damping.
 /// Observation (8): root angle, both joint angles, root x and y velocities, root angular velocity,
 /// both joint velocities. Reward: the root slider's x velocity over the step minus
-/// 1e-4·Σa² (on the unclipped action). Reset: every position and velocity + U(-0.1, 0.1).
+/// 1e-4·Σa² (on the unclipped action). Reset: every position and velocity + U(-0.1, 0.1), drawn
+/// as Gymnasium's Swimmer-v5 draws them (all five positions, then all five velocities), the order
+/// of reset_draws().
 /// Never terminates; 1000 steps; threshold 360.
 class Swimmer final : public RobotEnv {
  public:

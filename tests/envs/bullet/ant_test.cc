@@ -32,11 +32,26 @@ TEST(AntTest, LinkMassesAreWhatTheGeometryImplies) {
   EXPECT_EQ(b[0].link, -1);                                                     // the floating base
   EXPECT_FALSE(env.world().multibody()->hasFixedBase());
   for (int leg = 0; leg < 4; ++leg) {
-    EXPECT_NEAR(b[1 + 3 * leg].mass, test::capsule_mass(0.08, 0.2 * std::sqrt(2.0)), 1e-9);
-    EXPECT_NEAR(b[2 + 3 * leg].mass, test::capsule_mass(0.08, 0.2 * std::sqrt(2.0)), 1e-9);
-    EXPECT_NEAR(b[3 + 3 * leg].mass, test::capsule_mass(0.08, 0.4 * std::sqrt(2.0)), 1e-9);
+    EXPECT_NEAR(b[1 + 3 * leg].mass, test::capsule_mass(0.08, 0.2 * std::sqrt(2.0)),
+                test::single_precision(b[1 + 3 * leg].mass));
+    EXPECT_NEAR(b[2 + 3 * leg].mass, test::capsule_mass(0.08, 0.2 * std::sqrt(2.0)),
+                test::single_precision(b[2 + 3 * leg].mass));
+    EXPECT_NEAR(b[3 + 3 * leg].mass, test::capsule_mass(0.08, 0.4 * std::sqrt(2.0)),
+                test::single_precision(b[3 + 3 * leg].mass));
   }
   for (int k = 0; k < 8; ++k) EXPECT_DOUBLE_EQ(env.torque_scale(k), 250.0);
+}
+
+TEST(AntTest, AnklesKeepTheirUnnormalisedAxesAsInPyBullet) {
+  // The file's ankle axes are (±1, 1, 0): PyBullet's importer keeps their length √2, which gives
+  // each ankle twice the generalised inertia of a unit axis.
+  Ant env;
+  const btMultiBody& mb = *env.world().multibody();
+  for (int k = 0; k < 8; ++k) {
+    const double length =
+        mb.getLink(env.world().joints()[env.actuated_joint(k)].link).getAxisTop(0).length();
+    EXPECT_NEAR(length, k % 2 ? std::sqrt(2.0) : 1.0, 1e-6) << "actuated joint " << k;
+  }
 }
 
 TEST(AntTest, WithAnklesInRangeItStandsOnItsLegsWithoutTorque) {

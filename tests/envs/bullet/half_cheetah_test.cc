@@ -17,13 +17,17 @@ TEST(HalfCheetahTest, LinkMassesArePyBullets) {
   const auto& b = env.world().bodies();
   ASSERT_EQ(b.size(), 7u);
   EXPECT_NEAR(b[0].mass, test::capsule_mass(0.046, 1.0) + test::capsule_mass(0.046, 0.3),
-              1e-9);                                               // torso + head
-  EXPECT_NEAR(b[1].mass, test::capsule_mass(0.046, 0.29), 1e-9);   // bthigh
-  EXPECT_NEAR(b[2].mass, test::capsule_mass(0.046, 0.3), 1e-9);    // bshin
-  EXPECT_DOUBLE_EQ(b[3].mass, 10.0);                               // bfoot: <inertial mass="10"/>
-  EXPECT_NEAR(b[4].mass, test::capsule_mass(0.046, 0.266), 1e-9);  // fthigh
-  EXPECT_NEAR(b[5].mass, test::capsule_mass(0.046, 0.212), 1e-9);  // fshin
-  EXPECT_DOUBLE_EQ(b[6].mass, 10.0);                               // ffoot
+              test::single_precision(b[0].mass));  // torso + head
+  EXPECT_NEAR(b[1].mass, test::capsule_mass(0.046, 0.29),
+              test::single_precision(b[1].mass));  // bthigh
+  EXPECT_NEAR(b[2].mass, test::capsule_mass(0.046, 0.3),
+              test::single_precision(b[2].mass));  // bshin
+  EXPECT_DOUBLE_EQ(b[3].mass, 10.0);               // bfoot: <inertial mass="10"/>
+  EXPECT_NEAR(b[4].mass, test::capsule_mass(0.046, 0.266),
+              test::single_precision(b[4].mass));  // fthigh
+  EXPECT_NEAR(b[5].mass, test::capsule_mass(0.046, 0.212),
+              test::single_precision(b[5].mass));  // fshin
+  EXPECT_DOUBLE_EQ(b[6].mass, 10.0);               // ffoot
   // A leg capsule placed by pos: its COM is the body origin (the joint), as PyBullet imports it.
   EXPECT_EQ(env.world().model().bodies[1].com, btVector3(0, 0, 0));
 }

@@ -17,10 +17,14 @@ TEST(HopperTest, LinkMassesAreWhatTheCapsulesImply) {
   Hopper env;
   const auto& bodies = env.world().bodies();
   ASSERT_EQ(bodies.size(), 4u);
-  EXPECT_NEAR(bodies[0].mass, test::capsule_mass(0.05, 0.4), 1e-9);   // torso
-  EXPECT_NEAR(bodies[1].mass, test::capsule_mass(0.05, 0.45), 1e-9);  // thigh
-  EXPECT_NEAR(bodies[2].mass, test::capsule_mass(0.04, 0.5), 1e-9);   // leg
-  EXPECT_NEAR(bodies[3].mass, test::capsule_mass(0.06, 0.39), 1e-9);  // foot
+  EXPECT_NEAR(bodies[0].mass, test::capsule_mass(0.05, 0.4),
+              test::single_precision(bodies[0].mass));  // torso
+  EXPECT_NEAR(bodies[1].mass, test::capsule_mass(0.05, 0.45),
+              test::single_precision(bodies[1].mass));  // thigh
+  EXPECT_NEAR(bodies[2].mass, test::capsule_mass(0.04, 0.5),
+              test::single_precision(bodies[2].mass));  // leg
+  EXPECT_NEAR(bodies[3].mass, test::capsule_mass(0.06, 0.39),
+              test::single_precision(bodies[3].mass));  // foot
   EXPECT_NEAR(env.world().model().total_mass(), 15.82, 0.005);
 }
 

@@ -47,17 +47,18 @@ class LocomotionTaskTest : public ::testing::TestWithParam<Robot> {
     action_.resize(env_->spec().action_space.size());
   }
 
-  // The parts' mean (x, y) as PyBullet counts them: body COMs, joint pivots, the floor's origin.
+  // The parts' mean (x, y) as PyBullet counts them: body COMs, joint pivots, the floor's origin,
+  // at the poses PyBullet reports (links as cached when the last substep began).
   double distance_to_target() const {
     const MultibodyWorld& w = env_->world();
     double x = 0.0, y = 0.0;
     for (std::size_t b = 0; b < w.bodies().size(); ++b) {
-      x += w.com_transform(static_cast<int>(b)).getOrigin().x();
-      y += w.com_transform(static_cast<int>(b)).getOrigin().y();
+      x += w.reported_com_transform(static_cast<int>(b)).getOrigin().x();
+      y += w.reported_com_transform(static_cast<int>(b)).getOrigin().y();
     }
     for (std::size_t j = 0; j < w.joints().size(); ++j) {
-      x += w.joint_pivot(static_cast<int>(j)).x();
-      y += w.joint_pivot(static_cast<int>(j)).y();
+      x += w.reported_joint_pivot(static_cast<int>(j)).x();
+      y += w.reported_joint_pivot(static_cast<int>(j)).y();
     }
     const double parts = static_cast<double>(w.bodies().size() + w.joints().size() + 1);
     return std::hypot(1000.0 - x / parts, y / parts);
@@ -229,7 +230,7 @@ TEST(LocomotionTaskBadStateTest, ANonFiniteSimulationIsTruncatedAndCounted) {
   const auto path = std::filesystem::temp_directory_path() / "aerl_exploding.xml";
   std::ofstream(path) << R"(<mujoco model="exploding"><worldbody>
     <body name="torso" pos="0 0 2"><joint name="x" type="slide" axis="1 0 0"/><geom size="0.01"/>
-      <body name="wheel"><joint name="spin" axis="0 1 0" range="-1 1"/><geom size="0.1"/></body>
+      <body name="wheel"><joint name="spin" axis="0 1 0" limited="true" range="-1 1"/><geom size="0.1"/></body>
     </body></worldbody><actuator><motor joint="spin" gear="10"/></actuator></mujoco>)";
   // A NaN entering the simulation (here through gravity) must end the episode, not the program.
   Exploding env(path.string(), std::numeric_limits<double>::quiet_NaN());
@@ -256,7 +257,7 @@ TEST(LocomotionTaskBadStateTest, MotorsMustMatchTheRobotsPowers) {
   const auto path = std::filesystem::temp_directory_path() / "aerl_wrong_gear.xml";
   std::ofstream(path) << R"(<mujoco model="w"><worldbody>
     <body name="torso"><joint name="x" type="slide" axis="1 0 0"/><geom size="0.1"/>
-      <body name="wheel"><joint name="spin" axis="0 1 0" range="-1 1"/><geom size="0.1"/></body>
+      <body name="wheel"><joint name="spin" axis="0 1 0" limited="true" range="-1 1"/><geom size="0.1"/></body>
     </body></worldbody><actuator><motor joint="spin" gear="5"/></actuator></mujoco>)";
   try {
     Exploding env(path.string());

@@ -14,6 +14,9 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// `x` as the loader reads a vector or list component: in single precision, as PyBullet.
+constexpr double f(double x) { return static_cast<float>(x); }
+
 Model load(const std::string& body, const std::string& extra = "",
            const std::string& compiler = "") {
   return parse(
@@ -42,10 +45,12 @@ TEST(MjcfLoaderTest, MassIsThousandTimesTheGeomVolume) {
       <geom type="box" size="0.1 0.2 0.3"/>
     </body>)");
   ASSERT_EQ(m.bodies.size(), 1u);
+  // A sphere's radius is read in double, the other sizes and fromto in single precision.
   const double sphere = 4.0 / 3.0 * kPi * 0.001;
-  const double capsule = 4.0 / 3.0 * kPi * 0.05 * 0.05 * 0.05 + kPi * 0.05 * 0.05 * 0.4;
-  const double cylinder = kPi * 0.02 * 0.02 * 0.3;
-  const double box = 0.2 * 0.4 * 0.6;
+  const double r = f(0.05);
+  const double capsule = 4.0 / 3.0 * kPi * r * r * r + kPi * r * r * f(0.4);
+  const double cylinder = kPi * f(0.02) * f(0.02) * f(0.3);
+  const double box = 8 * f(0.1) * f(0.2) * f(0.3);
   EXPECT_NEAR(m.bodies[0].mass, 1000.0 * (sphere + 2 * capsule + cylinder + box), 1e-9);
   EXPECT_NEAR(m.total_mass(), m.bodies[0].mass, 1e-12);
 }
@@ -71,7 +76,7 @@ TEST(MjcfLoaderTest, CentreOfMassFollowsPyBulletsLastGeomRule) {
   EXPECT_EQ(n.bodies[0].com, btVector3(0, 0, 0));
   const Model p = load(
       R"(<body name="a"><joint/><geom type="sphere" size="0.1"/><inertial pos="0.1 0.2 0.3" mass="1"/></body>)");
-  EXPECT_EQ(p.bodies[0].com, btVector3(0.1, 0.2, 0.3));
+  EXPECT_EQ(p.bodies[0].com, btVector3(f(0.1), f(0.2), f(0.3)));
 }
 
 TEST(MjcfLoaderTest, OrientationsAgreeWhateverTheirForm) {
@@ -86,7 +91,7 @@ TEST(MjcfLoaderTest, OrientationsAgreeWhateverTheirForm) {
   EXPECT_NEAR(x.y(), 1.0, 1e-12);
   for (const Model* other : {&e, &a, &r}) {
     const btVector3 y = quatRotate(other->bodies[0].frame.getRotation(), btVector3(1, 0, 0));
-    EXPECT_NEAR((x - y).length(), 0.0, 1e-12);
+    EXPECT_NEAR((x - y).length(), 0.0, 1e-7);  // π/2 in single precision for `r`
   }
   // Euler angles turn about the moving x, then y, then z axes.
   const Model xy = load(R"(<body name="b" euler="90 90 0"><joint/><geom size="0.1"/></body>)");
@@ -101,11 +106,11 @@ TEST(MjcfLoaderTest, BodiesJointsAndLimitsInFileOrder) {
       <joint name="pitch" axis="0 1 0"/>
       <geom size="0.1"/>
       <body name="arm" pos="0.5 0 0">
-        <joint name="elbow" pos="0.1 0 0" axis="0 -1 0" range="-90 45"/>
+        <joint name="elbow" pos="0.1 0 0" axis="0 -1 0" limited="true" range="-90 45"/>
         <geom type="capsule" fromto="0 0 0 0.5 0 0" size="0.05"/>
         <body name="hand"><geom type="box" size="0.1 0.1 0.1"/></body>
       </body>
-      <body name="rail"><joint name="s" type="slide" range="-0.5 0.25"/><geom size="0.1"/></body>
+      <body name="rail"><joint name="s" type="slide" limited="true" range="-0.5 0.25"/><geom size="0.1"/></body>
     </body>)");
   ASSERT_EQ(m.bodies.size(), 4u);
   EXPECT_EQ(m.bodies[1].name, "arm");
@@ -115,17 +120,20 @@ TEST(MjcfLoaderTest, BodiesJointsAndLimitsInFileOrder) {
   EXPECT_TRUE(m.bodies[2].joints.empty());
   ASSERT_EQ(m.bodies[0].joints.size(), 2u);
   EXPECT_EQ(m.bodies[0].joints[0].type, JointType::slide);
-  EXPECT_EQ(m.bodies[0].joints[0].axis, btVector3(1, 0, 0));  // normalised
+  EXPECT_EQ(m.bodies[0].joints[0].axis, btVector3(2, 0, 0));  // as written, as PyBullet
   EXPECT_FALSE(m.bodies[0].joints[1].limited);
   const Joint& elbow = m.bodies[1].joints[0];
   EXPECT_TRUE(elbow.limited);
-  EXPECT_NEAR(elbow.lower, -kPi / 2, 1e-12);  // degrees by default
-  EXPECT_NEAR(elbow.upper, kPi / 4, 1e-12);
-  EXPECT_EQ(elbow.pos, btVector3(0.1, 0, 0));
+  // Degrees by default, converted in single precision as PyBullet does.
+  EXPECT_EQ(elbow.lower, -90.0f * static_cast<float>(kPi) / 180.0f);
+  EXPECT_EQ(elbow.upper, 45.0f * static_cast<float>(kPi) / 180.0f);
+  EXPECT_NEAR(elbow.lower, -kPi / 2, 1e-7);
+  EXPECT_EQ(elbow.pos, btVector3(f(0.1), 0, 0));
   const Joint& s = m.bodies[3].joints[0];
   EXPECT_DOUBLE_EQ(s.lower, -0.5);  // slide ranges are lengths, never converted
   EXPECT_DOUBLE_EQ(s.upper, 0.25);
   EXPECT_EQ(m.bodies[1].frame.getOrigin(), btVector3(0.5, 0, 0));
+  EXPECT_EQ(m.bodies[0].frame.getOrigin(), btVector3(0, 0, 1));
 }
 
 TEST(MjcfLoaderTest, DefaultClassesApplyAndInherit) {
@@ -139,19 +147,43 @@ TEST(MjcfLoaderTest, DefaultClassesApplyAndInherit) {
     <!-- -->)",
                        R"(<default>
       <geom friction="0.9" contype="2"/>
-      <joint range="-10 10"/>
+      <joint limited="true" range="-10 10"/>
       <default class="soft"><geom friction="0.4" conaffinity="0"/><default class="hard"><geom friction="1.5"/></default></default>
     </default>)");
   const Body& a = m.bodies[0];
-  EXPECT_DOUBLE_EQ(a.geoms[0].friction, 0.4);
-  EXPECT_EQ(a.geoms[0].contype, 2);            // from the main default
-  EXPECT_EQ(a.geoms[0].conaffinity, 0);        // from "soft"
-  EXPECT_DOUBLE_EQ(a.geoms[1].friction, 1.5);  // "hard" inherits from "soft"
+  EXPECT_EQ(a.geoms[0].friction, f(0.4));
+  EXPECT_EQ(a.geoms[0].contype, 2);      // from the main default
+  EXPECT_EQ(a.geoms[0].conaffinity, 0);  // from "soft"
+  EXPECT_EQ(a.geoms[1].friction, 1.5);   // "hard" inherits from "soft"
   EXPECT_EQ(a.geoms[1].conaffinity, 0);
-  EXPECT_DOUBLE_EQ(m.bodies[1].geoms[0].friction, 0.3);  // the element's own value wins
-  EXPECT_EQ(m.bodies[1].geoms[0].conaffinity, 0);        // childclass reaches nested bodies
+  EXPECT_EQ(m.bodies[1].geoms[0].friction, f(0.3));  // the element's own value wins
+  EXPECT_EQ(m.bodies[1].geoms[0].conaffinity, 0);    // childclass reaches nested bodies
   EXPECT_TRUE(m.bodies[1].joints[0].limited);
-  EXPECT_NEAR(m.bodies[1].joints[0].upper, 10 * kPi / 180, 1e-12);
+  EXPECT_NEAR(m.bodies[1].joints[0].upper, 10 * kPi / 180, 1e-7);
+}
+
+TEST(MjcfLoaderTest, AJointIsLimitedExactlyWhereItSaysSo) {
+  const Model m = load(R"(
+    <body name="a"><joint name="j1" range="-10 10"/><joint name="j2" limited="false" range="-10 10"/>
+      <geom size="0.1"/></body>)",
+                       R"(<default><joint limited="true"/></default>)");
+  EXPECT_TRUE(m.bodies[0].joints[0].limited);
+  EXPECT_FALSE(m.bodies[0].joints[1].limited);  // its own limited="false" wins over its range
+}
+
+TEST(MjcfLoaderTest, NumbersAreReadInPyBulletsPrecision) {
+  const Model m = load(R"(
+    <body name="a" pos="0.1 0.2 0.3"><joint axis="0 0.7 0.7" limited="true" range="-33 33"/>
+      <geom type="sphere" size="0.1"/><geom type="capsule" fromto="0 0 0 0.3 0 0" size="0.046"/>
+      <inertial mass="0.1"/></body>)");
+  const Body& b = m.bodies[0];
+  EXPECT_EQ(b.frame.getOrigin(), btVector3(f(0.1), f(0.2), f(0.3)));
+  EXPECT_EQ(b.joints[0].axis, btVector3(0, f(0.7), f(0.7)));
+  EXPECT_EQ(b.joints[0].upper, 33.0f * static_cast<float>(kPi) / 180.0f);
+  EXPECT_EQ(b.geoms[0].radius, 0.1);  // a sphere's radius: double
+  EXPECT_EQ(b.geoms[1].radius, f(0.046));
+  EXPECT_EQ(b.geoms[1].to, btVector3(f(0.3), 0, 0));
+  EXPECT_EQ(b.mass, 0.1);  // a mass: double
 }
 
 TEST(MjcfLoaderTest, DefaultsWithoutClassesArePyBullets) {
@@ -167,9 +199,9 @@ TEST(MjcfLoaderTest, DefaultsWithoutClassesArePyBullets) {
 
 TEST(MjcfLoaderTest, MotorsNameTheirJoints) {
   const Model m = load(
-      R"(<body name="a"><joint name="j" range="-1 1"/><geom size="0.1"/>
-      <body name="b"><joint name="k" range="-1 1"/><geom size="0.1"/></body></body>)",
-      R"(<actuator><motor joint="k" gear="30" ctrlrange="-2 2"/><motor joint="j"/></actuator>)");
+      R"(<body name="a"><joint name="j"/><geom size="0.1"/>
+      <body name="b"><joint name="k"/><geom size="0.1"/></body></body>)",
+      R"(<actuator><motor joint="k" gear="30" ctrllimited="true" ctrlrange="-2 2"/><motor joint="j"/></actuator>)");
   ASSERT_EQ(m.motors.size(), 2u);
   EXPECT_EQ(m.motors[0].joint, "k");
   EXPECT_EQ(m.motors[0].body, 1);
@@ -247,7 +279,7 @@ TEST(MjcfLoaderTest, ErrorsNameTheFileTheLineAndTheProblem) {
                             "size=\"0.1\"/>\n</body>\n</worldbody>\n<actuator>\n<motor "
                             "joint=\"k\"/>\n</actuator>\n</mujoco>"),
             "bad.xml:9: motor drives unknown joint 'k'");
-  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint range=\"1 0\"/>\n<geom "
+  EXPECT_EQ(error_of(head + "<body name=\"a\">\n<joint limited=\"true\" range=\"1 0\"/>\n<geom "
                             "size=\"0.1\"/>\n</body>\n</worldbody>\n</mujoco>"),
             "bad.xml:4: joint range needs lower < upper");
   EXPECT_EQ(error_of("<robot/>"), "bad.xml:1: root element is <robot>, expected <mujoco>");
@@ -283,6 +315,15 @@ TEST(MjcfLoaderTest, EveryOtherRefusalNamesItsLine) {
       bad(ok, "\n<actuator><motor joint=\"j\" ctrllimited=\"false\"/></actuator>"),
       "bad.xml:4: unsupported ctrllimited='false' (controls are always clipped to ctrlrange)");
   EXPECT_EQ(bad(ok, "\n<worldbody/>"), "bad.xml:4: second <worldbody>");
+  // PyBullet limits a joint only when it reads limited="true"; MuJoCo's autolimits also when a
+  // range is given. Either way round, a file must say which.
+  EXPECT_EQ(bad("<body name=\"a\"><joint range=\"-1 1\"/><geom size=\"0.1\"/></body>"),
+            "bad.xml:2: joint has 'range' but not 'limited' (say limited=\"true\" or \"false\")");
+  EXPECT_EQ(
+      bad("<body name=\"a\"><joint limited=\"auto\" range=\"-1 1\"/><geom size=\"0.1\"/></body>"),
+      "bad.xml:2: limited must be true or false");
+  EXPECT_EQ(bad(ok, "\n<actuator><motor joint=\"j\" ctrlrange=\"-1 1\"/></actuator>"),
+            "bad.xml:4: motor has 'ctrlrange' but not ctrllimited=\"true\"");
   EXPECT_EQ(error_of("<mujoco>\n<default>\n<default><geom "
                      "size=\"1\"/></default>\n</default>\n<worldbody/></mujoco>"),
             "bad.xml:3: nested <default> without 'class'");

@@ -3,7 +3,9 @@
 
 #include "envs/bullet/multibody_world.h"
 
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +17,9 @@
 
 namespace aerl {
 namespace {
+
+// `x` as the loader reads a vector or list component: in single precision, as PyBullet.
+constexpr double f(double x) { return static_cast<float>(x); }
 
 std::shared_ptr<const mjcf::Model> model(const std::string& body) {
   return std::make_shared<const mjcf::Model>(mjcf::parse(
@@ -57,6 +62,32 @@ TEST(MultibodyWorldTest, FreeFallMatchesHalfGTSquared) {
   MultibodyWorld damped(model(ball(10.0)), settings);
   for (int i = 0; i < steps; ++i) damped.step(none);
   EXPECT_GT(damped.com_transform(0).getOrigin().z() - z, 0.005);
+}
+
+TEST(MultibodyWorldTest, ReportedLinkPosesAreThoseCachedWhenTheLastSubstepBegan) {
+  // A ball on a vertical slide (a link) and a free ball (the base), falling from rest:
+  // semi-implicit Euler puts them at -g·h²·k(k+1)/2 after k substeps. PyBullet reports a link's
+  // pose from the start of the last substep (k = 3 of 4), the base's as it is.
+  WorldSettings settings;
+  settings.ground = false;
+  settings.damping = 0.0;
+  const double h = settings.control_dt / settings.substeps;
+  const double g = settings.gravity;
+  MultibodyWorld slide(
+      model(
+          R"(<body name="b" pos="0 0 1"><joint type="slide" axis="0 0 1"/><geom size="0.1"/></body>)"),
+      settings);
+  MultibodyWorld free(model(ball(1.0)), settings);
+  slide.step(std::vector<double>{0.0});
+  free.step(std::vector<double>{});
+  EXPECT_NEAR(slide.com_transform(0).getOrigin().z(), 1.0 - 10 * g * h * h, 1e-12);
+  EXPECT_NEAR(slide.reported_com_transform(0).getOrigin().z(), 1.0 - 6 * g * h * h, 1e-12);
+  EXPECT_NEAR(slide.reported_joint_pivot(0).z(), 1.0 - 6 * g * h * h, 1e-12);
+  EXPECT_NEAR(slide.reported_com_velocity(0).z(), -4 * g * h, 1e-12);  // the current velocity
+  EXPECT_NEAR(free.reported_com_transform(0).getOrigin().z(), 1.0 - 10 * g * h * h, 1e-12);
+  // Setting a state refreshes the cache.
+  slide.set_joint_state(0, 0.5, 0.0);
+  EXPECT_NEAR(slide.reported_com_transform(0).getOrigin().z(), 1.5, 1e-12);
 }
 
 TEST(MultibodyWorldTest, DroppedBallComesToRestOnTheGroundWithoutSinking) {
@@ -113,7 +144,7 @@ TEST(MultibodyWorldTest, ContypeAndConaffinityPassWhenEitherWayMatches) {
 const std::string kArm = R"(
   <body name="base"><geom type="box" size="0.1 0.1 0.1"/>
     <body name="arm" pos="0 0 1">
-      <joint name="swing" axis="0 0 1" range="-30 30"/>
+      <joint name="swing" axis="0 0 1" limited="true" range="-30 30"/>
       <geom type="capsule" fromto="0 0 0 0.5 0 0" size="0.05"/>
     </body>
   </body>)";
@@ -146,26 +177,30 @@ TEST(MultibodyWorldTest, HopperLinksMassesAndInertiasArePyBullets) {
   ASSERT_EQ(mb->getNumLinks(), 6);
   EXPECT_EQ(mb->getLinkMass(0), 0.0);
   EXPECT_EQ(mb->getLinkMass(1), 0.0);
-  EXPECT_EQ(world.dynamics_world()->getNumMultiBodyConstraints(), 3);  // the three limited hinges
+  // The three limited hinges' limits, then PyBullet's idle motor on each of the six joints.
+  EXPECT_EQ(world.dynamics_world()->getNumMultiBodyConstraints(), 3 + 6);
   ASSERT_EQ(world.joints().size(), 6u);
   for (std::size_t b = 0; b < world.bodies().size(); ++b) {
     EXPECT_EQ(mb->getLinkMass(world.bodies()[b].link), m->bodies[b].mass);
   }
   // Capsule inertia: the box around the capsule plus Bullet's 0.04 shape margin on every side.
   const BodyInfo& torso = world.bodies()[0];
-  const double r = 0.05, length = 0.4, margin = 0.04;
+  const double r = f(0.05), length = f(1.45) - f(1.05), margin = 0.04;
   const double side = 2 * r + 2 * margin, height = length + 2 * r + 2 * margin;
   EXPECT_NEAR(torso.inertia.x(), torso.mass / 12 * (side * side + height * height), 1e-12);
   EXPECT_NEAR(torso.inertia.z(), torso.mass / 12 * (2 * side * side), 1e-12);
   // The torso's COM is its capsule's middle, the root joints pivot at the world origin.
-  EXPECT_NEAR((world.com_transform(0).getOrigin() - btVector3(0, 0, 1.25)).length(), 0.0, 1e-12);
+  EXPECT_NEAR(
+      (world.com_transform(0).getOrigin() - btVector3(0, 0, 0.5 * (f(1.45) + f(1.05)))).length(),
+      0.0, 1e-12);
   EXPECT_NEAR(world.joint_pivot(world.joint_index("rooty")).length(), 0.0, 1e-12);
   EXPECT_NEAR(
-      (world.joint_pivot(world.joint_index("thigh_joint")) - btVector3(0, 0, 1.05)).length(), 0.0,
-      1e-12);
+      (world.joint_pivot(world.joint_index("thigh_joint")) - btVector3(0, 0, f(1.05))).length(),
+      0.0, 1e-12);
   world.set_joint_state(world.joint_index("rootx"), 0.3, 0.0);
   EXPECT_NEAR(world.joint_pivot(world.joint_index("thigh_joint")).x(), 0.3, 1e-12);
-  EXPECT_NEAR(world.com_transform(3).getOrigin().x(), 0.3 + 0.065, 1e-12);  // foot capsule middle
+  EXPECT_NEAR(world.com_transform(3).getOrigin().x(), 0.3 + 0.5 * (f(-0.13) + f(0.26)),
+              1e-12);  // the foot capsule's middle
 }
 
 TEST(MultibodyWorldTest, OneGeomAtTheComKeepsItsExactInertia) {
@@ -175,9 +210,10 @@ TEST(MultibodyWorldTest, OneGeomAtTheComKeepsItsExactInertia) {
   MultibodyWorld box(
       model(R"(<body name="b"><joint type="free"/><geom type="box" size="0.1 0.2 0.3"/></body>)"));
   const BodyInfo& c = box.bodies()[0];
-  EXPECT_NEAR(c.mass, 1000 * 0.2 * 0.4 * 0.6, 1e-9);
-  EXPECT_NEAR(c.inertia.x(), c.mass / 12 * (0.4 * 0.4 + 0.6 * 0.6), 1e-12);
-  EXPECT_NEAR(c.inertia.z(), c.mass / 12 * (0.2 * 0.2 + 0.4 * 0.4), 1e-12);
+  const double x = 2 * f(0.1), y = 2 * f(0.2), z = 2 * f(0.3);
+  EXPECT_NEAR(c.mass, 1000 * x * y * z, 1e-9);
+  EXPECT_NEAR(c.inertia.x(), c.mass / 12 * (y * y + z * z), 1e-12);
+  EXPECT_NEAR(c.inertia.z(), c.mass / 12 * (x * x + y * y), 1e-12);
 }
 
 TEST(MultibodyWorldTest, ResetReplaysTheSameTrajectoryBitForBit) {
@@ -260,6 +296,56 @@ TEST(MultibodyWorldTest, PyBulletsMasslessJointLinksMoveTheSameAsTheCompactLayou
           << joint << " step " << t;
     }
   }
+}
+
+// PyBullet's importer hands a joint axis to btMultiBody as written: an axis of length L gives the
+// hinge L² times the generalised inertia (and L times the angular speed per unit of q̇).
+TEST(MultibodyWorldTest, AnUnnormalisedHingeAxisActsAsPyBulletsDoes) {
+  const auto arm = [](const std::string& axis) {
+    return model(R"(<body name="arm" pos="0 0 2"><joint name="h" axis=")" + axis +
+                 R"("/><geom type="capsule" fromto="0 0 0 0.3 0.3 0" size="0.05"/></body>)");
+  };
+  WorldSettings settings;
+  settings.ground = false;
+  settings.gravity = 0.0;
+  settings.damping = 0.0;
+  MultibodyWorld unit(arm("-0.7071067811865476 0.7071067811865476 0"), settings);
+  MultibodyWorld as_written(arm("-1 1 0"), settings);  // the Ant's ankle_1 axis, length √2
+  const int link = as_written.joints()[0].link;
+  EXPECT_NEAR(as_written.multibody()->getLink(link).getAxisTop(0).length(), std::sqrt(2.0), 1e-6);
+  const std::vector<double> torque{3.0};
+  unit.step(torque);
+  as_written.step(torque);
+  EXPECT_NEAR(as_written.joint_velocity(0), 0.5 * unit.joint_velocity(0),
+              1e-6 * std::abs(unit.joint_velocity(0)));
+}
+
+// As PyBullet: every link has a collider (an empty one where it has no geoms) and every joint an
+// idle motor after the limits, so the world sorts the same constraints, all of the robot's island,
+// into the same solver order.
+TEST(MultibodyWorldTest, MasslessLinksHaveEmptyCollidersAndEveryJointAnIdleMotor) {
+  const auto m = suite_model("walker2d.xml");
+  MultibodyWorld world(m);
+  btMultiBody* mb = world.multibody();
+  ASSERT_NE(mb->getBaseCollider(), nullptr);
+  for (int l = 0; l < mb->getNumLinks(); ++l) ASSERT_NE(mb->getLink(l).m_collider, nullptr) << l;
+  EXPECT_EQ(mb->getLink(0).m_collider->getCollisionShape()->getShapeType(),
+            COMPOUND_SHAPE_PROXYTYPE);  // rootx's massless link
+  std::vector<double> torques(world.joints().size(), 0.0);
+  torques[world.joint_index("thigh_joint")] = 30.0;
+  for (int t = 0; t < 30; ++t) world.step(torques);
+  btMultiBodyDynamicsWorld* w = world.dynamics_world();
+  ASSERT_EQ(w->getNumMultiBodyConstraints(), 6 + 9);  // limits of the six hinges, nine motors
+  const int island = mb->getLink(world.joints()[3].link).m_collider->getIslandTag();
+  EXPECT_GE(island, 0);
+  for (int c = 0; c < w->getNumMultiBodyConstraints(); ++c) {
+    btMultiBodyConstraint* k = w->getMultiBodyConstraint(c);
+    EXPECT_EQ(k->getIslandIdA(), island) << "constraint " << c;
+    if (c >= 6) {
+      EXPECT_EQ(k->getAppliedImpulse(0), 0.0) << "motor " << c - 6;
+    }
+  }
+  EXPECT_EQ(gDbvtMargin, 0.0);  // PyBullet's broadphase margin
 }
 
 TEST(MultibodyWorldTest, OneRobotPerModel) {

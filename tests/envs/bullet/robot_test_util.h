@@ -1,5 +1,6 @@
 #pragma once
-// Helpers shared by the robot tests: capsule masses by hand and zero-action episodes.
+// Helpers shared by the robot tests: capsule masses by hand, their tolerance, and zero-action
+// episodes.
 
 #include <cmath>
 #include <numbers>
@@ -13,6 +14,10 @@ namespace aerl::test {
 inline double capsule_mass(double r, double length) {
   return 1000.0 * std::numbers::pi * r * r * (4.0 / 3.0 * r + length);
 }
+
+/// Tolerance for `value` against a figure computed by hand in double from a model's numbers,
+/// which the loader reads in single precision as PyBullet does: 1e-6 relative.
+inline double single_precision(double value) { return 1e-6 * std::abs(value); }
 
 /// Steps `env` from `seed` with the zero action until the episode ends; returns its length and
 /// whether it terminated.

@@ -14,11 +14,15 @@ TEST(Walker2DTest, LinkMassesAreWhatTheCapsulesImply) {
   Walker2D env;
   const auto& bodies = env.world().bodies();
   ASSERT_EQ(bodies.size(), 7u);
-  EXPECT_NEAR(bodies[0].mass, test::capsule_mass(0.05, 0.4), 1e-9);
+  EXPECT_NEAR(bodies[0].mass, test::capsule_mass(0.05, 0.4),
+              test::single_precision(bodies[0].mass));
   for (const int leg : {1, 4}) {
-    EXPECT_NEAR(bodies[leg].mass, test::capsule_mass(0.05, 0.45), 1e-9);
-    EXPECT_NEAR(bodies[leg + 1].mass, test::capsule_mass(0.04, 0.5), 1e-9);
-    EXPECT_NEAR(bodies[leg + 2].mass, test::capsule_mass(0.06, 0.2), 1e-9);
+    EXPECT_NEAR(bodies[leg].mass, test::capsule_mass(0.05, 0.45),
+                test::single_precision(bodies[leg].mass));
+    EXPECT_NEAR(bodies[leg + 1].mass, test::capsule_mass(0.04, 0.5),
+                test::single_precision(bodies[leg + 1].mass));
+    EXPECT_NEAR(bodies[leg + 2].mass, test::capsule_mass(0.06, 0.2),
+                test::single_precision(bodies[leg + 2].mass));
   }
   EXPECT_EQ(bodies[6].name, "foot_left");
 }
