@@ -3,6 +3,7 @@ and reset draws read back, and a stand-in for a reference env's random generator
 draws in the reference's order."""
 
 import csv
+import fcntl
 import json
 import os
 import subprocess
@@ -105,3 +106,25 @@ def max_abs_diff(a, b) -> float:
     """max |a − b| over every element (0 for empty arrays)."""
     a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
     return float(np.max(np.abs(a - b))) if a.size else 0.0
+
+
+def report(env_id: str, result: dict):
+    """Merges `result` under `env_id` into the JSON file AERL_PARITY_REPORT names, if set."""
+    path = os.environ.get("AERL_PARITY_REPORT")
+    if not path:
+        return
+    with open(path, "a+") as f:
+        fcntl.flock(f, fcntl.LOCK_EX)
+        f.seek(0)
+        text = f.read()
+        data = json.loads(text) if text.strip() else {}
+        data[env_id] = json.loads(json.dumps(result, default=float))
+        f.seek(0)
+        f.truncate()
+        json.dump(data, f, indent=1)
+
+
+def t975(df: int) -> float:
+    """Student's t quantile 0.975 for `df` degrees of freedom (Cornish–Fisher, < 1e-4 off for df ≥ 10)."""
+    z = 1.959963985
+    return z + (z**3 + z) / (4 * df) + (5 * z**5 + 16 * z**3 + 3 * z) / (96 * df**2)

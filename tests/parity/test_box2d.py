@@ -10,7 +10,6 @@ Run `pytest -s` to see the figures; AERL_PARITY_REPORT names a JSON file they ar
 make_golden.py writes data/golden/ from these episodes; speed_gymnasium.py measures the speeds.
 """
 
-import fcntl
 import json
 import math
 import os
@@ -26,7 +25,7 @@ import pytest
 from gymnasium.envs.box2d.bipedal_walker import BipedalWalkerHeuristics
 from gymnasium.envs.box2d.lunar_lander import heuristic as lunar_lander_heuristic
 
-from conftest import ReplayedDraws, aerl_binary, max_abs_diff, rollout
+from conftest import ReplayedDraws, aerl_binary, max_abs_diff, report, rollout, t975
 
 LUNAR = "LunarLanderContinuous-v3"
 WALKER = "BipedalWalker-v3"
@@ -263,12 +262,6 @@ def paired_returns(env_id: str, policy: str) -> dict:
             "ref_mean_length": float(np.mean([r[1] for r in refs]))}
 
 
-def t975(df: int) -> float:
-    """Student's t quantile 0.975 for `df` degrees of freedom (Cornish–Fisher, < 1e-4 off for df ≥ 10)."""
-    z = 1.959963985
-    return z + (z**3 + z) / (4 * df) + (5 * z**5 + 16 * z**3 + 3 * z) / (96 * df**2)
-
-
 @lru_cache(maxsize=None)
 def figures(env_id: str) -> dict:
     """Every parity figure of `env_id`, computed once per session, printed and reported."""
@@ -298,22 +291,6 @@ def print_figures(env_id: str, result: dict):
 def fmt(value) -> str:
     """A figure in short scientific notation, or "–" when no episode lasted that long."""
     return "–" if value is None else f"{value:.2e}"
-
-
-def report(env_id: str, result: dict):
-    """Merges `result` under `env_id` into the JSON file AERL_PARITY_REPORT names, if set."""
-    path = os.environ.get("AERL_PARITY_REPORT")
-    if not path:
-        return
-    with open(path, "a+") as f:
-        fcntl.flock(f, fcntl.LOCK_EX)
-        f.seek(0)
-        text = f.read()
-        data = json.loads(text) if text.strip() else {}
-        data[env_id] = json.loads(json.dumps(result, default=float))
-        f.seek(0)
-        f.truncate()
-        json.dump(data, f, indent=1)
 
 
 @pytest.mark.parametrize("env_id", ENV_IDS)

@@ -10,16 +10,13 @@ and 100 steps, the 100-step reward sums, and the returns of 100 paired episodes 
 Run `pytest -s` to see the figures; AERL_PARITY_REPORT names a JSON file they are merged into.
 """
 
-import fcntl
-import json
 import math
-import os
 
 import gymnasium as gym
 import numpy as np
 import pytest
 
-from conftest import ReplayedDraws, max_abs_diff, rollout
+from conftest import ReplayedDraws, max_abs_diff, report, rollout, t975
 
 PENDULUM = "Pendulum-v1"
 MOUNTAIN_CAR = "MountainCarContinuous-v0"
@@ -147,12 +144,6 @@ def paired_returns(env_id: str, policy: str) -> dict:
             "diff_mean": d.mean(), "diff_ci": [d.mean() - half, d.mean() + half], "worst": worst}
 
 
-def t975(df: int) -> float:
-    """Student's t quantile 0.975 for `df` degrees of freedom (Cornish–Fisher, < 1e-4 off for df ≥ 10)."""
-    z = 1.959963985
-    return z + (z**3 + z) / (4 * df) + (5 * z**5 + 16 * z**3 + 3 * z) / (96 * df**2)
-
-
 _figures = {}
 
 
@@ -180,22 +171,6 @@ def print_figures(env_id: str, result: dict):
         print(f"  paired {name:7s} ours {p['ours_mean']:9.3f} ± {p['ours_std']:7.3f}, ref "
               f"{p['ref_mean']:9.3f} ± {p['ref_std']:7.3f}, mean diff {p['diff_mean']:+.2e} "
               f"95% CI [{p['diff_ci'][0]:+.2e}, {p['diff_ci'][1]:+.2e}]")
-
-
-def report(env_id: str, result: dict):
-    """Merges `result` under `env_id` into the JSON file AERL_PARITY_REPORT names, if set."""
-    path = os.environ.get("AERL_PARITY_REPORT")
-    if not path:
-        return
-    with open(path, "a+") as f:
-        fcntl.flock(f, fcntl.LOCK_EX)
-        f.seek(0)
-        text = f.read()
-        data = json.loads(text) if text.strip() else {}
-        data[env_id] = json.loads(json.dumps(result, default=float))
-        f.seek(0)
-        f.truncate()
-        json.dump(data, f, indent=1)
 
 
 @pytest.mark.parametrize("env_id,sequence", [(e, s) for e in ENV_IDS for s in SEQUENCES[e]])
