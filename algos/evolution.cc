@@ -54,8 +54,8 @@ Evaluation EvolutionaryAlgorithm::evaluate_rl(bool explore, const EarlyTerminati
   learner.start_episode();
   const Actor act = explore ? Actor([&](auto obs, auto a) { learner.explore(obs, a); })
                             : Actor([&](auto obs, auto a) { learner.act(obs, a); });
-  const Evaluation e = evaluate_with_early_termination(env_, rng_.next_u64(), act, rule, average_, staging_, replay_,
-                                                       max_steps);
+  Evaluation e = evaluate_with_early_termination(env_, rng_.next_u64(), act, rule, average_, staging_, replay_,
+                                                 max_steps);
   account_.rl_steps += e.steps;
   ++episodes_;
   if (e.stopped) {
@@ -63,7 +63,8 @@ Evaluation EvolutionaryAlgorithm::evaluate_rl(bool explore, const EarlyTerminati
     account_.steps_discarded += e.steps;
   }
   last_rl_fitness_ = e.fitness;
-  last_rl_returns_ = e.returns;
+  // Kept for copy_rl_into: the returned evaluation does not carry them.
+  last_rl_returns_ = std::move(e.returns);
   return e;
 }
 

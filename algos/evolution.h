@@ -68,7 +68,7 @@ class EvolutionaryAlgorithm : public Algorithm {
   [[nodiscard]] Rng& rng() { return rng_; }
 
   /// One episode of the RL actor (with its exploration noise if `explore`), counted as RL steps,
-  /// cut after `max_steps`.
+  /// cut after `max_steps`; its per-step returns stay with the algorithm (the result's are empty).
   Evaluation evaluate_rl(bool explore, const EarlyTerminationRule& rule, long max_steps = kUnlimited);
   /// One episode of individual `i` without noise, cut after `max_steps`; records its fitness and
   /// whether it stopped (a cut evaluation leaves it unevaluated: its return is partial).

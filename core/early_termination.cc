@@ -26,6 +26,7 @@ Evaluation evaluate_with_early_termination(Env& env, std::uint64_t seed, const A
 
   // Lines 1–2: fitness 0, empty Q, reset.
   Evaluation result;
+  result.returns.reserve(static_cast<std::size_t>(spec.max_episode_steps));
   staging.clear();
   env.reset(seed, obs);
   for (;;) {
