@@ -19,3 +19,10 @@ if(AERL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+# ccache when installed: rebuilds after a switch of branch or in a second checkout are cheap (paths
+# inside the tree are hashed relative to it, so two checkouts share the cache).
+find_program(AERL_CCACHE ccache)
+if(AERL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CMAKE_COMMAND};-E;env;CCACHE_BASEDIR=${PROJECT_SOURCE_DIR};${AERL_CCACHE}")
+endif()
