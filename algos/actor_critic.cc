@@ -79,9 +79,13 @@ void ActorCritic::act(std::span<const float> obs, std::span<float> action) { act
 void ActorCritic::update(const ReplayBuffer& buffer) {
   const int n = base_config().batch_size;
   buffer.sample(n, rng_, batch_);
+  update(batch_);
+}
+
+void ActorCritic::update(const TransitionBatch& batch) {
   ++updates_;
-  next_action_ = target_actor_.forward(ConstMatrixMap(batch_.next_obs.data(), obs_dim_, n));
-  improve(batch_, next_action_);
+  next_action_ = target_actor_.forward(ConstMatrixMap(batch.next_obs.data(), obs_dim_, batch.obs.cols()));
+  improve(batch, next_action_);
 }
 
 const Matrix& ActorCritic::critic_input(const Matrix& obs, const Matrix& action) {

@@ -55,6 +55,9 @@ class ActorCritic {
   virtual void start_episode() {}
   /// One gradient step on a minibatch sampled from `buffer`.
   void update(const ReplayBuffer& buffer);
+  /// One gradient step on the given minibatch (what update(buffer) does after sampling): the
+  /// same step on the same batch as a reference implementation's, for comparison.
+  void update(const TransitionBatch& batch);
 
   /// The actor network.
   [[nodiscard]] Mlp& actor() { return actor_; }
