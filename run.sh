@@ -6,23 +6,28 @@
 #   ./run.sh test        build, make the parity venv, run the test suite (every label but `slow`)
 #   ./run.sh parity      only the parity tests against the reference implementations (label `parity`)
 #   ./run.sh learning    only the learning regressions (label `learning`, the `slow` ones too)
-#   ./run.sh bench       build and run the benchmarks; JSON under bench/results/<machine>/
+#   ./run.sh bench       build and run the benchmarks, then this build beside a -march=native one
+#                        and HalfCheetah beside MuJoCo; JSON under bench/results/<machine>/
 #   ./run.sh build       configure and build only
 # Environment: AERL_BUILD_DIR (default build/), AERL_SANITIZE=1 (ASan+UBSan build in build-asan/),
-#              AERL_NATIVE=1 (-march=native), AERL_JOBS (default: number of cores).
+#              AERL_NATIVE=1 (-march=native), AERL_BLAS=0 (Eigen's own products instead of
+#              OpenBLAS), AERL_JOBS (default: number of cores).
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 packages=(build-essential cmake ninja-build libeigen3-dev libbullet-dev libbox2d-dev
-          libtinyxml2-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libbenchmark-dev libgtest-dev)
+          libtinyxml2-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libbenchmark-dev libgtest-dev
+          libopenblas-openmp-dev)
 
 usage() {
   awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "${BASH_SOURCE[0]}"
 }
 
+# Installs those of the Debian packages "$@" (default: the build's) that are missing.
 install_missing() {
   local missing=()
-  for p in "${packages[@]}"; do
+  [ $# -eq 0 ] && set -- "${packages[@]}"
+  for p in "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -46,6 +51,7 @@ build() {
     flags+=(-DCMAKE_BUILD_TYPE=Release -DAERL_SANITIZE=OFF)
   fi
   [ "${AERL_NATIVE:-0}" = 1 ] && flags+=(-DAERL_NATIVE=ON) || flags+=(-DAERL_NATIVE=OFF)
+  [ "${AERL_BLAS:-1}" = 0 ] && flags+=(-DAERL_BLAS=OFF) || flags+=(-DAERL_BLAS=ON)
   if [ ! -f "$build_dir/CMakeCache.txt" ]; then
     cmake -S "$root" -B "$build_dir" -G Ninja "${flags[@]}" >/dev/null
   else
@@ -107,6 +113,8 @@ case "$cmd" in
     ;;
   bench)
     build
+    parity_venv
+    install_missing libmujoco-samples
     out="$root/bench/results/$(machine_name)"
     mkdir -p "$out"
     for b in "$build_dir"/bench/bench_*; do
@@ -114,6 +122,10 @@ case "$cmd" in
       echo "== $name (JSON: ${out#"$root"/}/$name.json)"
       "$b" --benchmark_out="$out/$name.json" --benchmark_out_format=json "$@"
     done
+    default_dir=$build_dir
+    AERL_BUILD_DIR="$root/build-native" AERL_NATIVE=1 AERL_BLAS=0 build
+    python3 "$root/bench/compare_builds.py" --default "$default_dir" --native "$root/build-native" --out "$out"
+    python3 "$root/bench/mujoco_speed.py" --build "$default_dir" --venv "$default_dir/parity-venv" --out "$out"
     ;;
   build) build ;;
   -h|--help|help) usage ;;

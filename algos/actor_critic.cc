@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/compute.h"
+
 namespace aerl {
 namespace {
 
@@ -71,7 +73,10 @@ ActorCritic::ActorCritic(int obs_dim, int act_dim, const ActorCriticConfig& conf
     critic_opts_.emplace_back(critics_.back().parameter_count(),
                               AdamConfig{.learning_rate = config.critic_lr, .max_grad_norm = config.critic_max_grad_norm});
   }
-  grads_.resize(std::max(actor_.parameter_count(), critics_.front().parameter_count()));
+  grads_.resize(actor_.parameter_count());
+  target_q_.resize(critic_count);
+  critic_dq_.resize(critic_count);
+  critic_grads_.assign(critic_count, AlignedVector<float>(critics_.front().parameter_count()));
 }
 
 void ActorCritic::act(std::span<const float> obs, std::span<float> action) { actor_.forward(obs, action); }
@@ -98,22 +103,29 @@ const Matrix& ActorCritic::critic_input(const Matrix& obs, const Matrix& action)
 const Eigen::RowVectorXf& ActorCritic::targets(const TransitionBatch& batch, const Matrix& next_action) {
   const Matrix& input = critic_input(batch.next_obs, next_action);
   const ConstMatrixMap in(input.data(), input.rows(), input.cols());
-  y_ = target_critics_[0].forward(in);
-  for (std::size_t i = 1; i < target_critics_.size(); ++i) y_ = y_.cwiseMin(target_critics_[i].forward(in));
+  const int count = critic_count();
+#pragma omp parallel for num_threads(std::min(threads(), count)) if (count > 1 && threads() > 1)
+  for (int i = 0; i < count; ++i) target_q_[i] = target_critics_[i].forward(in);
+  y_ = target_q_[0];
+  for (int i = 1; i < count; ++i) y_ = y_.cwiseMin(target_q_[i]);
   y_ = batch.reward + base_config().gamma * batch.not_done.cwiseProduct(y_);
   return y_;
 }
 
-void ActorCritic::critic_step(int i, const TransitionBatch& batch, const Eigen::RowVectorXf& y) {
-  Mlp& critic = critics_[i];
+void ActorCritic::critic_steps(const TransitionBatch& batch, const Eigen::RowVectorXf& y) {
   const Matrix& input = critic_input(batch.obs, batch.action);
   const int n = static_cast<int>(input.cols());
-  const ConstMatrixMap q = critic.forward(ConstMatrixMap(input.data(), input.rows(), n));
-  // d/dq of mean((q − y)²).
-  dq_ = (2.0f / static_cast<float>(n)) * (q - y);
-  std::span<float> grads(grads_.data(), critic.parameter_count());
-  critic.backward(ConstMatrixMap(dq_.data(), 1, n), grads);
-  critic_opts_[i].step(critic.parameters(), grads);
+  const int count = critic_count();
+#pragma omp parallel for num_threads(std::min(threads(), count)) if (count > 1 && threads() > 1)
+  for (int i = 0; i < count; ++i) {
+    Mlp& critic = critics_[i];
+    const ConstMatrixMap q = critic.forward(ConstMatrixMap(input.data(), input.rows(), n));
+    // d/dq of mean((q − y)²).
+    critic_dq_[i] = (2.0f / static_cast<float>(n)) * (q - y);
+    std::span<float> grads(critic_grads_[i].data(), critic.parameter_count());
+    critic.backward(ConstMatrixMap(critic_dq_[i].data(), 1, n), grads);
+    critic_opts_[i].step(critic.parameters(), grads);
+  }
 }
 
 void ActorCritic::actor_step(const TransitionBatch& batch) {

@@ -85,8 +85,10 @@ class ActorCritic {
   virtual void improve(const TransitionBatch& batch, Matrix& next_action) = 0;
   /// Target values y = r + γ·not_done·min_i Q'_i(s', a') for the next actions `next_action`.
   const Eigen::RowVectorXf& targets(const TransitionBatch& batch, const Matrix& next_action);
-  /// One Adam step of critic `i` on the MSE between Q_i(s, a) and `y`.
-  void critic_step(int i, const TransitionBatch& batch, const Eigen::RowVectorXf& y);
+  /// One Adam step of every critic on the MSE between Q_i(s, a) and `y`; the critics step on up
+  /// to threads() threads, each on its own network and buffers, with the results they have one
+  /// after another.
+  void critic_steps(const TransitionBatch& batch, const Eigen::RowVectorXf& y);
   /// One Adam step of the actor on −mean Q_0(s, π(s)).
   void actor_step(const TransitionBatch& batch);
   /// Polyak-averages every target network towards its network.
@@ -109,7 +111,9 @@ class ActorCritic {
   Matrix next_action_;
   Matrix critic_input_, critic_grad_input_, action_grad_;
   Eigen::RowVectorXf y_, dq_;
-  AlignedVector<float> grads_;
+  AlignedVector<float> grads_;  // the actor's
+  std::vector<Eigen::RowVectorXf> target_q_, critic_dq_;  // per critic
+  std::vector<AlignedVector<float>> critic_grads_;       // per critic
 };
 
 }  // namespace aerl

@@ -1,5 +1,6 @@
 #include "algos/aerl.h"
 
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -33,8 +34,9 @@ ConfigFields AerlConfig::fields() {
                  config_field("same_step_poor", poor.same_step)});
 }
 
-AerlAlgorithm::AerlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const AerlConfig& config, Rng rng)
-    : EvolutionaryAlgorithm(std::move(learner), env, config.population, rng),
+AerlAlgorithm::AerlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const AerlConfig& config, Rng rng,
+                             EnvFactory make_env)
+    : EvolutionaryAlgorithm(std::move(learner), env, config.population, rng, std::move(make_env)),
       config_(config),
       strength_{config.sigma_init, config.sigma_upper_init, config.sigma_lower_init} {
   config_.validate();
@@ -60,6 +62,9 @@ long AerlAlgorithm::run_generation(long max_steps) {
 
   // Lines 6–7: evaluate every individual with Algorithm 2.
   const EarlyTerminationRule rule{config_.early_termination, config_.min_steps};
+  std::vector<int> order(population.size());
+  std::iota(order.begin(), order.end(), 0);
+  evaluate_ahead(order, rule, max_steps);
   long steps = 0;
   for (std::size_t i = 0; i < population.size(); ++i) {
     const Evaluation e = evaluate_individual(static_cast<int>(i), rule, max_steps - steps);

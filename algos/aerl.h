@@ -54,17 +54,21 @@ struct AerlConfig {
 /// evaluation.
 class AerlAlgorithm final : public EvolutionaryAlgorithm {
  public:
-  /// AERL around `learner`, stepping `env`, all draws from `rng`.
-  AerlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const AerlConfig& config, Rng rng);
+  /// AERL around `learner`, stepping `env`, all draws from `rng`; with `make_env`, the population
+  /// is evaluated on threads() threads (with the same results).
+  AerlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const AerlConfig& config, Rng rng,
+                EnvFactory make_env = {});
 
   /// σ, u and l now.
   [[nodiscard]] const MutationStrength& mutation_strength() const { return strength_; }
+  /// One generation of the EA alone (lines 5–9), as iterate() runs it once the RL actor
+  /// stagnates, within `max_steps`; returns its steps. Benchmarks time the population's share so.
+  long run_generation(long max_steps);
 
  private:
   [[nodiscard]] const PopulationConfig& population_config() const override { return config_.population; }
   [[nodiscard]] std::optional<MutationStrength> strength() const override { return strength_; }
   long run_iteration(long max_steps) override;
-  long run_generation(long max_steps);
 
   AerlConfig config_;
   MutationStrength strength_;

@@ -39,7 +39,7 @@ void Ddpg::explore(std::span<const float> obs, std::span<float> action) {
 }
 
 void Ddpg::improve(const TransitionBatch& batch, Matrix& next_action) {
-  critic_step(0, batch, targets(batch, next_action));
+  critic_steps(batch, targets(batch, next_action));
   actor_step(batch);
   soft_update_targets();
 }

@@ -248,8 +248,9 @@ Generation epoch(std::vector<Individual>& population, const ErlConfig& config, R
 
 }  // namespace ssne
 
-ErlAlgorithm::ErlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const ErlConfig& config, Rng rng)
-    : EvolutionaryAlgorithm(std::move(learner), env, config.population, rng), config_(config) {
+ErlAlgorithm::ErlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const ErlConfig& config, Rng rng,
+                           EnvFactory make_env)
+    : EvolutionaryAlgorithm(std::move(learner), env, config.population, rng, std::move(make_env)), config_(config) {
   config_.validate();
   // Published ERL (run_erl.py, Agent): the population's actors keep PyTorch's initialisation;
   // only the learner's actor has its output layer scaled.
@@ -273,6 +274,9 @@ long ErlAlgorithm::run_iteration(long max_steps) {
   const EarlyTerminationRule keep_all{false, 0};
   long steps = 0;
   std::vector<Individual>& population = individuals();
+  std::vector<int> order;
+  for (int i = 0; i < static_cast<int>(population.size()); ++i) order.insert(order.end(), config_.episodes_per_individual, i);
+  evaluate_ahead(order, keep_all, max_steps);
   for (std::size_t i = 0; i < population.size(); ++i) {
     double total = 0.0;
     for (int e = 0; e < config_.episodes_per_individual; ++e) {

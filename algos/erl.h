@@ -101,8 +101,10 @@ Generation epoch(std::vector<Individual>& population, const ErlConfig& config, R
 class ErlAlgorithm final : public EvolutionaryAlgorithm {
  public:
   /// ERL around `learner`, stepping `env`, all draws from `rng`. The population is initialised
-  /// as the published code does, without the learner's output-layer scale.
-  ErlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const ErlConfig& config, Rng rng);
+  /// as the published code does, without the learner's output-layer scale. With `make_env`, the
+  /// population is evaluated on threads() threads (with the same results).
+  ErlAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const ErlConfig& config, Rng rng,
+               EnvFactory make_env = {});
 
   /// What the last generation's epoch did (empty before the first).
   [[nodiscard]] const ssne::Generation& last_generation() const { return last_; }

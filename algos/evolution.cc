@@ -1,10 +1,16 @@
 #include "algos/evolution.h"
 
+#include <omp.h>
+
+#include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#include "core/compute.h"
 
 namespace aerl {
 namespace {
@@ -28,9 +34,10 @@ int PopulationConfig::elites() const {
 }
 
 EvolutionaryAlgorithm::EvolutionaryAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env,
-                                             const PopulationConfig& config, Rng rng)
+                                             const PopulationConfig& config, Rng rng, EnvFactory make_env)
     : learner_(std::move(learner)),
       env_(env),
+      make_env_(std::move(make_env)),
       rng_(rng),
       replay_(static_cast<std::size_t>(learner_->base_config().buffer_size),
               static_cast<int>(env.spec().observation_space.size()), static_cast<int>(env.spec().action_space.size())),
@@ -68,11 +75,68 @@ Evaluation EvolutionaryAlgorithm::evaluate_rl(bool explore, const EarlyTerminati
   return e;
 }
 
+void EvolutionaryAlgorithm::evaluate_ahead(std::span<const int> order, const EarlyTerminationRule& rule,
+                                           long max_steps) {
+  const int count = static_cast<int>(order.size());
+  const int workers = std::min(threads(), count);
+  const long episode = env_.spec().max_episode_steps;
+  if (workers < 2 || !make_env_ || max_steps / episode < count) return;
+  while (static_cast<int>(extra_envs_.size()) + 1 < workers) extra_envs_.push_back(make_env_());
+  average_.reserve(static_cast<int>(episode));
+  while (static_cast<int>(ahead_.size()) < count) {
+    ahead_.push_back({0, {}, ReplayBuffer(static_cast<std::size_t>(episode), replay_.obs_dim(), replay_.act_dim())});
+  }
+  // The seeds in the order the evaluations one after another would draw them.
+  std::vector<std::uint64_t> seeds(count);
+  for (std::uint64_t& seed : seeds) seed = rng_.next_u64();
+  EvaluationOrder turns(count);
+  std::vector<std::exception_ptr> errors(count);
+#pragma omp parallel num_threads(workers)
+  {
+    const int w = omp_get_thread_num();
+    Env& env = w == 0 ? env_ : *extra_envs_[w - 1];
+    ReplayBuffer staging(static_cast<std::size_t>(episode), replay_.obs_dim(), replay_.act_dim());
+    Mlp actor(learner_->actor().spec());  // one individual may be evaluated twice at once
+    const Actor act = [&](auto obs, auto a) { actor.forward(obs, a); };
+    // Dynamic scheduling hands the evaluations out in increasing order, as EvaluationOrder needs.
+#pragma omp for schedule(dynamic, 1)
+    for (int k = 0; k < count; ++k) {
+      AheadEvaluation& ahead = ahead_[k];
+      try {
+        ahead.individual = order[k];
+        ahead.transitions.clear();
+        hard_copy(actor, population_[order[k]].actor);
+        ahead.result = evaluate_with_early_termination(env, seeds[k], act, rule, average_, staging, ahead.transitions,
+                                                       kUnlimited, {&turns, k});
+      } catch (...) {
+        turns.ended(k);
+        errors[k] = std::current_exception();
+      }
+    }
+  }
+  for (const std::exception_ptr& error : errors) {
+    if (error) std::rethrow_exception(error);
+  }
+  ahead_count_ = count;
+  next_ahead_ = 0;
+}
+
 Evaluation EvolutionaryAlgorithm::evaluate_individual(int i, const EarlyTerminationRule& rule, long max_steps) {
-  Mlp& actor = population_[i].actor;
-  const Actor act = [&](auto obs, auto a) { actor.forward(obs, a); };
-  Evaluation e = evaluate_with_early_termination(env_, rng_.next_u64(), act, rule, average_, staging_, replay_,
-                                                       max_steps);
+  Evaluation e;
+  if (next_ahead_ < ahead_count_) {
+    AheadEvaluation& ahead = ahead_[next_ahead_++];
+    if (ahead.individual != i) {
+      throw std::logic_error("evaluate_individual(" + std::to_string(i) + ") while the evaluation run ahead is of " +
+                             std::to_string(ahead.individual));
+    }
+    e = std::move(ahead.result);
+    replay_.append(ahead.transitions);
+    if (next_ahead_ == ahead_count_) ahead_count_ = next_ahead_ = 0;
+  } else {
+    Mlp& actor = population_[i].actor;
+    const Actor act = [&](auto obs, auto a) { actor.forward(obs, a); };
+    e = evaluate_with_early_termination(env_, rng_.next_u64(), act, rule, average_, staging_, replay_, max_steps);
+  }
   population_[i].returns = std::move(e.returns);
   population_[i].fitness = e.fitness;
   population_[i].evaluated = !e.cut;

@@ -2,8 +2,10 @@
 /// @file What AERL and ERL share: an RL learner beside a population of actors, one replay
 /// buffer R, the step accounting of Section 4.2 and the progress columns.
 
+#include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "algos/actor_critic.h"
@@ -32,6 +34,9 @@ struct PopulationConfig {
   [[nodiscard]] int elites() const;
 };
 
+/// Builds another instance of the environment an algorithm steps.
+using EnvFactory = std::function<std::unique_ptr<Env>()>;
+
 /// Base of AERL and ERL. Every environment step of the RL actor and of every individual
 /// counts toward the budget; the learner makes one gradient update per environment step.
 class EvolutionaryAlgorithm : public Algorithm {
@@ -55,8 +60,10 @@ class EvolutionaryAlgorithm : public Algorithm {
 
  protected:
   /// A population of `config.population_size` actors shaped like the learner's, each
-  /// initialised from its own stream of `rng`; `env` is stepped by every evaluation.
-  EvolutionaryAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const PopulationConfig& config, Rng rng);
+  /// initialised from its own stream of `rng`; `env` is stepped by every evaluation, and by
+  /// `make_env`'s instances too when evaluations run on several threads (none: never).
+  EvolutionaryAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, const PopulationConfig& config, Rng rng,
+                        EnvFactory make_env = {});
 
   /// The population settings (held by the algorithm's own config).
   [[nodiscard]] virtual const PopulationConfig& population_config() const = 0;
@@ -71,8 +78,15 @@ class EvolutionaryAlgorithm : public Algorithm {
   /// cut after `max_steps`; its per-step returns stay with the algorithm (the result's are empty).
   Evaluation evaluate_rl(bool explore, const EarlyTerminationRule& rule, long max_steps = kUnlimited);
   /// One episode of individual `i` without noise, cut after `max_steps`; records its fitness and
-  /// whether it stopped (a cut evaluation leaves it unevaluated: its return is partial).
+  /// whether it stopped (a cut evaluation leaves it unevaluated: its return is partial). Hands out
+  /// the next evaluation run ahead by evaluate_ahead() when there is one (it must be of `i`).
   Evaluation evaluate_individual(int i, const EarlyTerminationRule& rule, long max_steps = kUnlimited);
+  /// Runs the evaluations of the individuals `order` (one entry per evaluation, in the order
+  /// evaluate_individual() will be called for them, with no other evaluation between) on up to
+  /// threads() threads, with the results and R they would have one after another: the same seeds,
+  /// `avg` in the same order (EvaluationOrder), R appended in order as they are handed out. Does
+  /// nothing on one thread, without an EnvFactory, or when `max_steps` could cut one of them.
+  void evaluate_ahead(std::span<const int> order, const EarlyTerminationRule& rule, long max_steps);
   /// `n` gradient updates of the learner on R, once learning_starts steps were taken in all.
   void gradient_steps(long n);
   /// Overwrites individual `i` with the RL actor; `fitness` is the return of its last evaluation,
@@ -85,8 +99,19 @@ class EvolutionaryAlgorithm : public Algorithm {
                       std::optional<bool> increase = std::nullopt);
 
  private:
+  /// An evaluation run ahead, waiting to be handed out.
+  struct AheadEvaluation {
+    int individual = 0;
+    Evaluation result;
+    ReplayBuffer transitions;  // what it appends to R (nothing when stopped)
+  };
+
   std::unique_ptr<ActorCritic> learner_;
   Env& env_;
+  EnvFactory make_env_;
+  std::vector<std::unique_ptr<Env>> extra_envs_;  // thread w > 0 steps extra_envs_[w − 1]
+  std::vector<AheadEvaluation> ahead_;  // kept between generations: their buffers are reused
+  std::size_t ahead_count_ = 0, next_ahead_ = 0;
   Rng rng_;
   std::vector<Individual> population_;
   ReplayBuffer replay_, staging_;

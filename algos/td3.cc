@@ -42,8 +42,7 @@ void Td3::improve(const TransitionBatch& batch, Matrix& next_action) {
   }
   // Clipped double-Q targets, then both critics regress on them.
   const Eigen::RowVectorXf& y = targets(batch, next_action);
-  critic_step(0, batch, y);
-  critic_step(1, batch, y);
+  critic_steps(batch, y);
   // Delayed actor and target updates.
   if (updates() % config_.policy_delay == 0) {
     actor_step(batch);

@@ -1,9 +1,9 @@
 # The Google Benchmark programs; their JSON results per machine are kept under results/.
 
-# The reporter every benchmark program shares.
-add_library(aerl_bench_report STATIC ratio_reporter.cc)
+# The reporter and context every benchmark program shares.
+add_library(aerl_bench_report STATIC context.cc ratio_reporter.cc)
 target_include_directories(aerl_bench_report PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(aerl_bench_report PUBLIC benchmark::benchmark)
+target_link_libraries(aerl_bench_report PUBLIC benchmark::benchmark aerl_core)
 
 add_executable(bench_envs
   bench_envs.cc
@@ -18,7 +18,7 @@ add_executable(bench_nn bench_nn.cc)
 target_link_libraries(bench_nn PRIVATE aerl_algos aerl_bench_report)
 
 add_executable(bench_train bench_train.cc)
-target_link_libraries(bench_train PRIVATE aerl_algos aerl_envs aerl_bench_report)
+target_link_libraries(bench_train PRIVATE aerl_run aerl_bench_report)
 
 add_executable(bench_early_termination bench_early_termination.cc)
 target_link_libraries(bench_early_termination PRIVATE aerl_run aerl_bench_report)

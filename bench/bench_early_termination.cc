@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/context.h"
 #include "bench/ratio_reporter.h"
 #include "core/adaptive_mutation.h"
 #include "core/checkpoint.h"
@@ -70,6 +71,7 @@ void generation(benchmark::State& state, const Task* task, bool early_terminatio
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
+  aerl::bench::add_machine_context();
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   const fs::path data = aerl::data_dir();
   static std::vector<Task> tasks;

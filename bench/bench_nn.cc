@@ -1,6 +1,6 @@
-// bench_nn: forward and backward passes of the shapes the algorithms use, whole TD3 and DDPG updates,
-// acting with one observation, and a bare single-threaded sgemm as the peak to compare with.
-// `gflops` counts 2·m·n·k per matrix product.
+// bench_nn: forward and backward passes of the shapes the algorithms use (one thread), whole TD3
+// and DDPG updates and a bare sgemm as the peak to compare with (on 1 and 2 threads), and acting
+// with one observation. `gflops` counts 2·m·n·k per matrix product.
 
 #include <benchmark/benchmark.h>
 
@@ -9,7 +9,9 @@
 
 #include "algos/ddpg.h"
 #include "algos/td3.h"
+#include "bench/context.h"
 #include "bench/ratio_reporter.h"
+#include "core/compute.h"
 #include "core/mlp.h"
 #include "core/replay_buffer.h"
 
@@ -48,6 +50,7 @@ void set_gflops(benchmark::State& state, double flops_per_iteration) {
 }
 
 void forward(benchmark::State& state, const Shape* shape) {
+  aerl::set_threads(1);
   const int batch = static_cast<int>(state.range(0));
   Mlp net(shape->spec);
   aerl::Rng rng(1);
@@ -61,6 +64,7 @@ void forward(benchmark::State& state, const Shape* shape) {
 }
 
 void backward(benchmark::State& state, const Shape* shape) {
+  aerl::set_threads(1);
   const int batch = static_cast<int>(state.range(0));
   Mlp net(shape->spec);
   aerl::Rng rng(2);
@@ -81,6 +85,7 @@ void backward(benchmark::State& state, const Shape* shape) {
 
 // One observation through the TD3 actor shape: the acting cost inside an episode.
 void BM_ActOne(benchmark::State& state) {
+  aerl::set_threads(1);
   Mlp net(shapes()[0].spec);
   aerl::Rng rng(3);
   net.init(rng);
@@ -109,9 +114,10 @@ double update_flops(const aerl::ActorCritic& learner, int n, int actor_period) {
 }
 
 // A whole learner update on a buffer of 100k random transitions (observation 17, action 6),
-// with the FLOPs of the products it makes.
+// with the FLOPs of the products it makes, on range(0) threads.
 template <class Learner, class Config>
 void learner_update(benchmark::State& state, int actor_period) {
+  aerl::set_threads(static_cast<int>(state.range(0)));
   const int obs = 17, act = 6;
   Config config;
   config.base.buffer_size = 100'000;
@@ -135,16 +141,18 @@ void learner_update(benchmark::State& state, int actor_period) {
 void BM_Td3Update(benchmark::State& state) {
   learner_update<aerl::Td3, aerl::Td3Config>(state, aerl::Td3Config{}.policy_delay);
 }
-BENCHMARK(BM_Td3Update)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Td3Update)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // DDPG as ERL runs it: 128-128 tanh actor and 400-300 ELU critic, both with layer norm, batch 128.
 void BM_DdpgUpdate(benchmark::State& state) { learner_update<aerl::Ddpg, aerl::DdpgConfig>(state, 1); }
-BENCHMARK(BM_DdpgUpdate)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DdpgUpdate)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The bare single-threaded sgemm (Eigen, the same build flags) of the TD3 update's largest
-// products: 256 × 256 by 256 × 256.
+// The bare sgemm of the TD3 update's largest products, 256 × 256 by 256 × 256, through the same
+// Eigen product as the networks' (so through OpenBLAS when the build routes it there), on
+// range(1) threads.
 void BM_SgemmPeak(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
+  aerl::set_threads(static_cast<int>(state.range(1)));
   aerl::Rng rng(6);
   const aerl::Matrix a = random_matrix(n, n, rng), b = random_matrix(n, n, rng);
   aerl::Matrix c(n, n);
@@ -155,12 +163,13 @@ void BM_SgemmPeak(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
   set_gflops(state, 2.0 * n * n * n);
 }
-BENCHMARK(BM_SgemmPeak)->Arg(256)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SgemmPeak)->ArgNames({"n", "threads"})->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
+  aerl::bench::add_machine_context();
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   for (const Shape& shape : shapes()) {
     for (auto [kind, fn] : {std::pair{"BM_Forward/", &forward}, std::pair{"BM_Backward/", &backward}}) {
@@ -168,11 +177,19 @@ int main(int argc, char** argv) {
       b->Arg(1)->Arg(100)->Arg(256);
     }
   }
+  using Kind = aerl::bench::RatioReporter::Kind;
   aerl::bench::RatioReporter reporter;
-  reporter.add_ratio("TD3 update gflops / sgemm 256 gflops", "BM_Td3Update", "BM_SgemmPeak/256",
-                     aerl::bench::RatioReporter::Kind::fraction);
-  reporter.add_ratio("DDPG update gflops / sgemm 256 gflops", "BM_DdpgUpdate", "BM_SgemmPeak/256",
-                     aerl::bench::RatioReporter::Kind::fraction);
+  for (const std::string t : {"1", "2"}) {
+    const std::string threads = "/threads:" + t + "/real_time";
+    reporter.add_ratio("TD3 update gflops / sgemm 256 gflops, " + t + " thr", "BM_Td3Update" + threads,
+                       "BM_SgemmPeak/n:256" + threads, Kind::fraction);
+    reporter.add_ratio("DDPG update gflops / sgemm 256 gflops, " + t + " thr", "BM_DdpgUpdate" + threads,
+                       "BM_SgemmPeak/n:256" + threads, Kind::fraction);
+  }
+  for (const std::string name : {"BM_Td3Update", "BM_DdpgUpdate", "BM_SgemmPeak/n:256"}) {
+    reporter.add_ratio(name + ", 2 threads / 1", name + "/threads:2/real_time", name + "/threads:1/real_time",
+                       Kind::speedup);
+  }
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;

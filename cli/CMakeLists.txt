@@ -13,5 +13,6 @@ add_executable(aerl
   trace_csv.cc
   train_command.cc
   train_summary.cc
+  version.cc
 )
 target_link_libraries(aerl PRIVATE aerl_run CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -7,6 +7,8 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/version.h"
+#include "core/compute.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"aerl: adaptive evolutionary reinforcement learning with early termination.\n"
@@ -14,6 +16,13 @@ int main(int argc, char** argv) {
                "aerl"};
   app.require_subcommand(1);
   app.failure_message(CLI::FailureMessage::simple);
+  app.set_version_flag("--version", aerl::cli::version_text);
+  // Global, before or after the command's own options.
+  app.fallthrough();
+  app.add_option_function<int>("--threads", [](const int& n) { aerl::set_threads(n); },
+                               "Threads for BLAS products and population evaluations (default: all " +
+                                   std::to_string(aerl::available_cores()) + " cores; results do not depend on it)")
+      ->check(CLI::PositiveNumber);
   aerl::cli::add_envs_command(app);
   aerl::cli::add_rollout_command(app);
   aerl::cli::add_train_command(app);

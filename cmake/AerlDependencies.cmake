@@ -1,6 +1,25 @@
 # Every third-party library comes from Debian's packages (see run.sh for the package names).
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+
+# aerl::linalg: Eigen, with its large products routed to OpenBLAS when AERL_BLAS is on. Debian's
+# OpenMP build of OpenBLAS (libopenblas-openmp-dev) is linked by its full path and found through the
+# binaries' run path, whatever the system's libopenblas.so.0 alternative points to: it shares our
+# OpenMP runtime, and inside a parallel region of ours it runs on the calling thread alone.
+# Eigen never splits a product across threads itself (EIGEN_DONT_PARALLELIZE): its blocking,
+# and so its sums, would depend on the thread count.
+add_library(aerl_linalg INTERFACE)
+target_link_libraries(aerl_linalg INTERFACE Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_compile_definitions(aerl_linalg INTERFACE EIGEN_DONT_PARALLELIZE)
+if(AERL_BLAS)
+  find_package(OpenBLAS 0.3 REQUIRED CONFIG
+               PATHS "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/openblas-openmp/cmake" NO_DEFAULT_PATH)
+  target_include_directories(aerl_linalg SYSTEM INTERFACE ${OpenBLAS_INCLUDE_DIRS})
+  target_link_libraries(aerl_linalg INTERFACE ${OpenBLAS_LIBRARIES})
+  target_compile_definitions(aerl_linalg INTERFACE EIGEN_USE_BLAS AERL_OPENBLAS)
+endif()
+add_library(aerl::linalg ALIAS aerl_linalg)
 find_package(box2d 2.4 REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)

@@ -8,6 +8,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
 
 option(AERL_NATIVE "Tune for this machine's CPU (-march=native); results then differ across machines" OFF)
+option(AERL_BLAS "Eigen's matrix products through OpenBLAS (kernels chosen for the CPU at run time)" ON)
 option(AERL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Designated initializers leave defaulted fields out on purpose.

@@ -4,8 +4,10 @@ add_library(aerl_core
   adaptive_mutation.cc
   atomic_file.cc
   checkpoint.cc
+  compute.cc
   data_dir.cc
   early_termination.cc
+  evaluation_order.cc
   env.cc
   mlp.cc
   mlp_policy.cc
@@ -19,6 +21,6 @@ add_library(aerl_core
   stats.cc
 )
 target_include_directories(aerl_core PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(aerl_core PUBLIC Eigen3::Eigen)
+target_link_libraries(aerl_core PUBLIC aerl::linalg)
 # The source tree's data/, where data_dir() looks unless AERL_DATA_DIR says otherwise.
 target_compile_definitions(aerl_core PRIVATE AERL_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -8,18 +8,30 @@
 
 namespace aerl {
 
-void StepAverage::add(int t, double cumulative) {
-  if (t > static_cast<int>(count_.size())) {
-    mean_.resize(t, 0.0);
-    count_.resize(t, 0);
+void StepAverage::reserve(int steps) {
+  if (steps > static_cast<int>(count_.size())) {
+    mean_.resize(steps, 0.0);
+    count_.resize(steps, 0);
   }
+}
+
+void StepAverage::add(int t, double cumulative) {
+  reserve(t);
   const long n = ++count_[t - 1];
   mean_[t - 1] += (cumulative - mean_[t - 1]) / static_cast<double>(n);
 }
 
 Evaluation evaluate_with_early_termination(Env& env, std::uint64_t seed, const Actor& actor,
                                            const EarlyTerminationRule& rule, StepAverage& avg,
-                                           ReplayBuffer& staging, ReplayBuffer& replay, long max_steps) {
+                                           ReplayBuffer& staging, ReplayBuffer& replay, long max_steps,
+                                           EvaluationTurn turn) {
+  // However the evaluation ends, the ones after it stop waiting for it.
+  struct EndTurn {
+    EvaluationTurn turn;
+    ~EndTurn() {
+      if (turn.order != nullptr) turn.order->ended(turn.index);
+    }
+  } const end_turn{turn};
   const EnvSpec& spec = env.spec();
   std::vector<float> obs(spec.observation_space.size()), next(obs.size());
   std::vector<float> action(spec.action_space.size()), env_action(action.size());
@@ -49,6 +61,7 @@ Evaluation evaluate_with_early_termination(Env& env, std::uint64_t seed, const A
     } else {
       staging.add(obs, action, static_cast<float>(r.reward), next, r.terminated);
     }
+    if (turn.order != nullptr) turn.order->wait_turn(turn.index, t);
     // Lines 8–10: early termination once t > m.
     if (rule.enabled && t > rule.min_steps && avg.has(t) && result.fitness < avg.at(t)) {
       result.stopped = true;
@@ -56,6 +69,7 @@ Evaluation evaluate_with_early_termination(Env& env, std::uint64_t seed, const A
     }
     // Line 13: update avg.
     avg.add(t, result.fitness);
+    if (turn.order != nullptr) turn.order->passed(turn.index, t);
     // Lines 11–12: a finished episode's experience goes to R (and so does a cut one's).
     result.cut = !r.terminated && !r.truncated && result.steps >= max_steps;
     if (r.terminated || r.truncated || result.cut) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/env.h"
+#include "core/evaluation_order.h"
 #include "core/replay_buffer.h"
 
 namespace aerl {
@@ -17,6 +18,9 @@ namespace aerl {
 /// each step"). An index no evaluation has reached has no average, and nothing stops there.
 class StepAverage {
  public:
+  /// Makes room for steps 1…`steps` up front, so that evaluations running at once (see
+  /// EvaluationOrder) never resize it.
+  void reserve(int steps);
   /// Adds the cumulative reward `cumulative` reached at step `t` (≥ 1) to that index's mean.
   void add(int t, double cumulative);
   /// Whether some evaluation reached step `t`.
@@ -60,10 +64,12 @@ using Actor = std::function<void(std::span<const float> observation, std::span<f
 /// transition with a non-finite next state is not staged, and its episode counts as finished. An
 /// actor that writes a non-finite action ends the evaluation before that step, unstable, with
 /// fitness −∞ and nothing appended to R (the env refuses such actions). An episode still running
-/// after `max_steps` steps ends there, cut, its experience appended to R.
+/// after `max_steps` steps ends there, cut, its experience appended to R. With a `turn`, every
+/// read and update of `avg` at step t waits for the evaluations before it to pass t.
 Evaluation evaluate_with_early_termination(Env& env, std::uint64_t seed, const Actor& actor,
                                            const EarlyTerminationRule& rule, StepAverage& avg,
                                            ReplayBuffer& staging, ReplayBuffer& replay,
-                                           long max_steps = std::numeric_limits<long>::max());
+                                           long max_steps = std::numeric_limits<long>::max(),
+                                           EvaluationTurn turn = {});
 
 }  // namespace aerl

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/compute.h"
+
 namespace aerl {
 namespace {
 
@@ -79,6 +81,7 @@ void MlpSpec::validate() const {
 
 Mlp::Mlp(MlpSpec spec) : spec_(std::move(spec)) {
   spec_.validate();
+  use_one_blas_thread();
   std::size_t n = 0;
   for (int l = 0; l < layer_count(); ++l) {
     const std::size_t in = spec_.sizes[l], out = spec_.sizes[l + 1];

@@ -22,5 +22,5 @@ add_library(aerl_run
   trainer.cc
   training.cc
 )
-target_include_directories(aerl_run PRIVATE "${PROJECT_BINARY_DIR}/generated")
+target_include_directories(aerl_run PUBLIC "${PROJECT_BINARY_DIR}/generated")
 target_link_libraries(aerl_run PUBLIC aerl_algos aerl_envs nlohmann_json::nlohmann_json)

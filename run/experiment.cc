@@ -61,10 +61,10 @@ Experiment build(const ExperimentSpec& spec) {
   if constexpr (std::is_same_v<AlgorithmConfig, std::monostate>) {
     e.algorithm = std::make_unique<OffPolicyAlgorithm>(std::move(learner), *e.env, rng);
   } else if constexpr (std::is_same_v<AlgorithmConfig, AerlConfig>) {
-    e.algorithm = std::make_unique<AerlAlgorithm>(std::move(learner), *e.env, configs.algorithm, rng);
+    e.algorithm = std::make_unique<AerlAlgorithm>(std::move(learner), *e.env, configs.algorithm, rng, entry.make);
   } else {
     static_assert(std::is_same_v<AlgorithmConfig, ErlConfig>, "an algorithm config without an algorithm");
-    e.algorithm = std::make_unique<ErlAlgorithm>(std::move(learner), *e.env, configs.algorithm, rng);
+    e.algorithm = std::make_unique<ErlAlgorithm>(std::move(learner), *e.env, configs.algorithm, rng, entry.make);
   }
   return e;
 }

@@ -2,15 +2,31 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <ctime>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/compute.h"
 #include "run/build_info.h"
 #include "run/run_dir.h"
 
 namespace aerl {
 namespace {
+
+// What the matrix products ran on, with how many threads, and how loaded the machine was at the
+// start: wall-clock figures depend on all three.
+nlohmann::ordered_json compute_metadata() {
+  const ComputeBackend backend = compute_backend();
+  double load[1] = {-1.0};
+  ::getloadavg(load, 1);
+  return {{"blas", backend.blas},
+          {"kernels", backend.kernels},
+          {"simd", backend.simd},
+          {"threads", threads()},
+          {"cores", available_cores()},
+          {"load_average_1min", load[0]}};
+}
 
 // config.json: what was run, on which host and build, then every resolved field.
 nlohmann::ordered_json run_metadata(const ExperimentSpec& spec, const nlohmann::ordered_json& config) {
@@ -27,6 +43,7 @@ nlohmann::ordered_json run_metadata(const ExperimentSpec& spec, const nlohmann::
           {"host", host},
           {"started_at", started},
           {"build", {{"type", build_info::kBuildType}, {"compiler", build_info::kCompiler}, {"native", build_info::kNative}}},
+          {"compute", compute_metadata()},
           {"libraries",
            {{"eigen", build_info::kEigen},
             {"box2d", build_info::kBox2d},

@@ -5,9 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
+#include <bit>
 #include <limits>
-
+#include <thread>
 #include <vector>
+
+#include "core/rng.h"
 
 namespace aerl {
 namespace {
@@ -24,10 +29,12 @@ class ScriptedEnv final : public Env {
                                                     .max_episode_steps = limit})),
         terminates_(terminates) {}
   std::vector<double> rewards;
+  std::chrono::microseconds pause{0};  ///< Slept at every step: lets evaluations on threads interleave.
 
  protected:
   void do_reset(std::uint64_t, std::span<float> obs) override { obs[0] = static_cast<float>(t_ = 0); }
   TaskStep do_step(std::span<const float>, std::span<float> obs) override {
+    if (pause.count() > 0) std::this_thread::sleep_for(pause);
     obs[0] = static_cast<float>(++t_);
     return {rewards[t_ - 1], terminates_ && t_ == static_cast<int>(rewards.size())};
   }
@@ -149,6 +156,70 @@ TEST_F(EarlyTerminationTest, StagedTransitionsCarryActionRewardAndTerminationFla
     EXPECT_EQ(batch.reward[c], t);
     EXPECT_EQ(batch.action(0, c), 0.25f);
     EXPECT_EQ(batch.not_done[c], t == 3 ? 0.0f : 1.0f);
+  }
+}
+
+// Evaluation k's rewards: 20–60 steps of noise around a mean that grows with k, so that some
+// evaluations beat the average and others stop.
+std::vector<double> walk(int k) {
+  Rng rng(77, static_cast<std::uint64_t>(k));
+  std::vector<double> r(20 + rng.next_u64() % 41);
+  for (double& x : r) x = 0.3 * rng.normal() + 0.05 * k;
+  return r;
+}
+
+// EvaluationOrder: 40 evaluations on 4 threads, taken in increasing order, give what they give one
+// after another — results, R, and the average to the last bit.
+TEST(EvaluationOrderTest, EvaluationsOnThreadsMatchThemOneAfterAnother) {
+  constexpr int kCount = 40, kThreads = 4;
+  const Actor actor = [](auto, auto a) { a[0] = 0.25f; };
+  const EarlyTerminationRule rule{true, 3};
+  struct Run {
+    std::vector<Evaluation> results = std::vector<Evaluation>(kCount);
+    std::vector<std::size_t> kept = std::vector<std::size_t>(kCount);
+    StepAverage avg;
+  };
+  Run alone, threaded;
+  ScriptedEnv env(60, true);
+  ReplayBuffer staging(60, 1, 1);
+  for (int k = 0; k < kCount; ++k) {
+    env.rewards = walk(k);
+    ReplayBuffer replay(60, 1, 1);
+    alone.results[k] = evaluate_with_early_termination(env, 0, actor, rule, alone.avg, staging, replay);
+    alone.kept[k] = replay.size();
+  }
+  threaded.avg.reserve(60);
+  EvaluationOrder order(kCount);
+  std::atomic<int> next{0};
+  std::vector<std::thread> pool;
+  for (int w = 0; w < kThreads; ++w) {
+    pool.emplace_back([&] {
+      ScriptedEnv own(60, true);
+      own.pause = std::chrono::microseconds(20);
+      ReplayBuffer own_staging(60, 1, 1);
+      for (int k; (k = next.fetch_add(1)) < kCount;) {
+        own.rewards = walk(k);
+        ReplayBuffer replay(60, 1, 1);
+        threaded.results[k] = evaluate_with_early_termination(own, 0, actor, rule, threaded.avg, own_staging, replay,
+                                                              std::numeric_limits<long>::max(), {&order, k});
+        threaded.kept[k] = replay.size();
+      }
+    });
+  }
+  for (std::thread& t : pool) t.join();
+  int stopped = 0;
+  for (int k = 0; k < kCount; ++k) {
+    EXPECT_EQ(alone.results[k].steps, threaded.results[k].steps) << k;
+    EXPECT_EQ(alone.results[k].stopped, threaded.results[k].stopped) << k;
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(alone.results[k].fitness), std::bit_cast<std::uint64_t>(threaded.results[k].fitness)) << k;
+    EXPECT_EQ(alone.kept[k], threaded.kept[k]) << k;
+    stopped += alone.results[k].stopped;
+  }
+  EXPECT_GT(stopped, 5) << "the case should stop some evaluations";
+  EXPECT_LT(stopped, kCount - 5) << "and let others finish";
+  for (int t = 1; t <= 60; ++t) {
+    ASSERT_EQ(alone.avg.count(t), threaded.avg.count(t)) << t;
+    if (alone.avg.has(t)) EXPECT_EQ(std::bit_cast<std::uint64_t>(alone.avg.at(t)), std::bit_cast<std::uint64_t>(threaded.avg.at(t))) << t;
   }
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/compute.h"
 #include "core/data_dir.h"
 #include "envs/registry.h"
 
@@ -67,15 +68,19 @@ TEST(ExperimentTest, BadNamesAndValuesAreRefusedByName) {
   EXPECT_FALSE(has_population("ddpg"));
 }
 
-// The progress values of a few iterations of `algo` on Pendulum with small networks.
-std::vector<double> first_iterations(const std::string& algo, std::uint64_t seed) {
-  Experiment e = make_experiment({.algo = algo,
-                                  .env = "Pendulum-v1",
-                                  .seed = seed,
-                                  .overrides = {"actor_hidden=[8]", "critic_hidden=[8]", "learning_starts=50",
-                                                "random_steps=50", "batch_size=16", "buffer_size=5000"}});
+// The progress values of the first iterations of `algo` on Pendulum, `steps` at least, with
+// small networks unless `overrides` say otherwise.
+std::vector<double> first_iterations(const std::string& algo, std::uint64_t seed, long steps_wanted = 600,
+                                     const std::vector<std::string>& overrides = {}) {
+  ExperimentSpec spec{.algo = algo,
+                      .env = "Pendulum-v1",
+                      .seed = seed,
+                      .overrides = {"actor_hidden=[8]", "critic_hidden=[8]", "learning_starts=50", "random_steps=50",
+                                    "batch_size=16", "buffer_size=5000"}};
+  spec.overrides.insert(spec.overrides.end(), overrides.begin(), overrides.end());
+  Experiment e = make_experiment(spec);
   std::vector<double> values;
-  for (long steps = 0; steps < 600;) {
+  for (long steps = 0; steps < steps_wanted;) {
     steps += e.algorithm->iterate();
     for (double v : e.algorithm->log_values()) values.push_back(v);
   }
@@ -104,6 +109,23 @@ TEST(ExperimentTest, OneSeedOneRunAnotherSeedAnother) {
     bool differs = a.size() != b.size();
     for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) differs = differs || (!std::isnan(a[i]) && a[i] != b[i]);
     EXPECT_TRUE(differs);
+  }
+}
+
+// Threads run whole products (TD3's twin critics) and whole evaluations (the population, early
+// termination on), never a part of a sum: a run is the same at any count.
+TEST(ExperimentTest, TheThreadCountDoesNotChangeARun) {
+  for (const std::string algo : {"td3", "aerl-td3", "erl"}) {
+    SCOPED_TRACE(algo);
+    std::vector<std::string> overrides;
+    if (algo != "td3") overrides.push_back("population_size=4");
+    if (algo == "aerl-td3") overrides.insert(overrides.end(), {"stagnation_k=0", "early_termination=true", "min_steps=20"});
+    set_threads(1);
+    const auto one = first_iterations(algo, 5, 2500, overrides);
+    set_threads(2);
+    const auto two = first_iterations(algo, 5, 2500, overrides);
+    set_threads(available_cores());
+    expect_same(one, two);
   }
 }
 

@@ -1,0 +1,33 @@
+#pragma once
+/// @file The compute backend: which kernels the matrix products run on, and how many threads
+/// every parallel part of a run (BLAS products, population evaluations) may use.
+
+#include <string>
+
+namespace aerl {
+
+/// Sets the threads of every parallel part to `n` (≥ 1; std::invalid_argument otherwise).
+/// Results do not depend on it: threads run whole products (twin critics) and whole evaluations
+/// (the population), never parts of one product, whose sums a BLAS takes in an order that
+/// depends on the split.
+void set_threads(int n);
+/// The threads every parallel part uses now.
+[[nodiscard]] int threads();
+/// Makes every BLAS product run on the calling thread alone (OpenBLAS starts with one thread per
+/// core; set_threads() does it too). Whatever builds networks calls it once.
+void use_one_blas_thread();
+/// The cores this process may run on: the default thread count.
+[[nodiscard]] int available_cores();
+
+/// What the matrix products of the networks run on.
+struct ComputeBackend {
+  std::string blas;     ///< "OpenBLAS 0.3.21 (OpenMP)", or "none" when Eigen computes the products itself.
+  std::string kernels;  ///< The BLAS kernels chosen for this CPU at start-up ("Haswell", "SkylakeX"…), or "".
+  std::string simd;     ///< The instruction sets Eigen was compiled for ("SSE, SSE2"…).
+};
+/// The backend of this build on this machine.
+[[nodiscard]] ComputeBackend compute_backend();
+/// One line: "OpenBLAS 0.3.21 (OpenMP), Haswell kernels; Eigen SSE, SSE2".
+[[nodiscard]] std::string describe(const ComputeBackend& backend);
+
+}  // namespace aerl
