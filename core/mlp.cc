@@ -1,5 +1,6 @@
 #include "core/mlp.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
@@ -140,6 +141,8 @@ void Mlp::reserve(int batch) {
   }
 }
 
+int Mlp::chunk_count(int batch) { return (batch + kChunkColumns - 1) / kChunkColumns; }
+
 ConstMatrixMap Mlp::forward(const ConstMatrixMap& input) {
   if (input.rows() != input_size()) {
     throw std::invalid_argument("Mlp::forward: input has " + std::to_string(input.rows()) +
@@ -149,34 +152,43 @@ ConstMatrixMap Mlp::forward(const ConstMatrixMap& input) {
   reserve(batch);
   batch_ = batch;
   MatrixMap(act_[0].data(), input_size(), batch) = input;
+  const int chunks = chunk_count(batch);
+  // Columns are independent: each chunk goes through every layer on its own.
+#pragma omp parallel for schedule(static) num_threads(std::min(threads(), chunks)) if (chunks > 1 && threads() > 1)
+  for (int c = 0; c < chunks; ++c) {
+    const int c0 = c * kChunkColumns;
+    forward_columns(c0, std::min(kChunkColumns, batch - c0));
+  }
+  return ConstMatrixMap(act_.back().data(), output_size(), batch);
+}
 
+void Mlp::forward_columns(int c0, int n) {
   for (int l = 0; l < layer_count(); ++l) {
-    const int out = spec_.sizes[l + 1];
+    const int in = spec_.sizes[l], out = spec_.sizes[l + 1];
     auto v = layer(l, params_);
-    const ConstMatrixMap x(act_[l].data(), spec_.sizes[l], batch);
-    MatrixMap y(act_[l + 1].data(), out, batch);
+    const ConstMatrixMap x(act_[l].data() + static_cast<std::size_t>(c0) * in, in, n);
+    MatrixMap y(act_[l + 1].data() + static_cast<std::size_t>(c0) * out, out, n);
     y.noalias() = v.weight * x;
     y.colwise() += v.bias;
     if (normed(l)) {
       // Layer norm per sample (column): n = (y − mean)/√(var + ε); y ← gain ⊙ n + shift.
-      MatrixMap n(normalized_[l].data(), out, batch);
-      for (int c = 0; c < batch; ++c) {
+      MatrixMap normal(normalized_[l].data() + static_cast<std::size_t>(c0) * out, out, n);
+      for (int c = 0; c < n; ++c) {
         const float mean = y.col(c).mean();
         const float var = (y.col(c).array() - mean).square().mean();
         const float inv = 1.0f / std::sqrt(var + kLayerNormEps);
-        inv_std_[l][c] = inv;
-        n.col(c) = (y.col(c).array() - mean) * inv;
-        y.col(c) = n.col(c).cwiseProduct(v.gain) + v.shift;
+        inv_std_[l][c0 + c] = inv;
+        normal.col(c) = (y.col(c).array() - mean) * inv;
+        y.col(c) = normal.col(c).cwiseProduct(v.gain) + v.shift;
       }
     }
-    const std::size_t count = static_cast<std::size_t>(out) * batch;
+    const std::size_t count = static_cast<std::size_t>(out) * n;
     if (l + 1 < layer_count()) {
       activate(spec_.hidden, y.data(), count);
     } else if (spec_.output == OutputActivation::tanh) {
       activate(Activation::tanh, y.data(), count);
     }
   }
-  return ConstMatrixMap(act_.back().data(), output_size(), batch);
 }
 
 void Mlp::forward(std::span<const float> input, std::span<float> output) {
@@ -192,46 +204,68 @@ void Mlp::backward(const ConstMatrixMap& grad_output, std::span<float> grads, Ma
   const int batch = batch_;
   assert(grad_output.rows() == output_size() && grad_output.cols() == batch);
   assert(grads.empty() || grads.size() == params_.size());
-  const int last = layer_count() - 1;
-  MatrixMap(delta_[last].data(), output_size(), batch) = grad_output;
+  assert(grad_input == nullptr || (grad_input->rows() == input_size() && grad_input->cols() == batch));
+  MatrixMap(delta_[layer_count() - 1].data(), output_size(), batch) = grad_output;
+  const int chunks = chunk_count(batch);
+  // Each chunk's columns go back on their own; the parameter gradient is the sum of the chunks'
+  // gradients, taken in chunk order whatever the threads.
+  if (!grads.empty() && chunks > 1) {
+    chunk_grads_.resize(static_cast<std::size_t>(chunks - 1) * params_.size());
+  }
+#pragma omp parallel for schedule(static) num_threads(std::min(threads(), chunks)) if (chunks > 1 && threads() > 1)
+  for (int c = 0; c < chunks; ++c) {
+    const int c0 = c * kChunkColumns;
+    std::span<float> g = grads.empty() || c == 0 ? grads
+                                                 : std::span<float>(chunk_grads_.data() + (c - 1) * params_.size(),
+                                                                    params_.size());
+    backward_columns(c0, std::min(kChunkColumns, batch - c0), g, grad_input);
+  }
+  if (grads.empty()) return;
+  Eigen::Map<Eigen::ArrayXf> total(grads.data(), static_cast<Eigen::Index>(grads.size()));
+  for (int c = 1; c < chunks; ++c) {
+    total += Eigen::Map<const Eigen::ArrayXf>(chunk_grads_.data() + (c - 1) * params_.size(), total.size());
+  }
+}
 
+void Mlp::backward_columns(int c0, int n, std::span<float> grads, MatrixMap* grad_input) {
+  const int last = layer_count() - 1;
   for (int l = last; l >= 0; --l) {
     const int in = spec_.sizes[l], out = spec_.sizes[l + 1];
-    MatrixMap d(delta_[l].data(), out, batch);
-    const std::size_t count = static_cast<std::size_t>(out) * batch;
+    MatrixMap d(delta_[l].data() + static_cast<std::size_t>(c0) * out, out, n);
+    const std::size_t count = static_cast<std::size_t>(out) * n;
     // Through the activation: dL/d(pre-activation).
+    const float* a = act_[l + 1].data() + static_cast<std::size_t>(c0) * out;
     if (l < last) {
-      multiply_derivative(spec_.hidden, act_[l + 1].data(), d.data(), count);
+      multiply_derivative(spec_.hidden, a, d.data(), count);
     } else if (spec_.output == OutputActivation::tanh) {
-      multiply_derivative(Activation::tanh, act_[l + 1].data(), d.data(), count);
+      multiply_derivative(Activation::tanh, a, d.data(), count);
     }
     auto v = layer(l, params_);
     if (normed(l)) {
       // Through layer norm: gain and shift gradients, then dL/dy of the affine output.
-      const ConstMatrixMap n(normalized_[l].data(), out, batch);
+      const ConstMatrixMap normal(normalized_[l].data() + static_cast<std::size_t>(c0) * out, out, n);
       if (!grads.empty()) {
         auto g = layer(l, grads);
-        g.gain.noalias() = d.cwiseProduct(n).rowwise().sum();
+        g.gain.noalias() = d.cwiseProduct(normal).rowwise().sum();
         g.shift.noalias() = d.rowwise().sum();
       }
-      for (int c = 0; c < batch; ++c) {
+      for (int c = 0; c < n; ++c) {
         d.col(c) = d.col(c).cwiseProduct(v.gain);
         const float mean_d = d.col(c).mean();
-        const float mean_dn = d.col(c).dot(n.col(c)) / static_cast<float>(out);
-        d.col(c) = inv_std_[l][c] * (d.col(c).array() - mean_d - n.col(c).array() * mean_dn).matrix();
+        const float mean_dn = d.col(c).dot(normal.col(c)) / static_cast<float>(out);
+        d.col(c) = inv_std_[l][c0 + c] * (d.col(c).array() - mean_d - normal.col(c).array() * mean_dn).matrix();
       }
     }
-    const ConstMatrixMap x(act_[l].data(), in, batch);
+    const ConstMatrixMap x(act_[l].data() + static_cast<std::size_t>(c0) * in, in, n);
     if (!grads.empty()) {
       auto g = layer(l, grads);
       g.weight.noalias() = d * x.transpose();
       g.bias.noalias() = d.rowwise().sum();
     }
     if (l > 0) {
-      MatrixMap(delta_[l - 1].data(), in, batch).noalias() = v.weight.transpose() * d;
+      MatrixMap(delta_[l - 1].data() + static_cast<std::size_t>(c0) * in, in, n).noalias() = v.weight.transpose() * d;
     } else if (grad_input != nullptr) {
-      assert(grad_input->rows() == in && grad_input->cols() == batch);
-      grad_input->noalias() = v.weight.transpose() * d;
+      grad_input->middleCols(c0, n).noalias() = v.weight.transpose() * d;
     }
   }
 }

@@ -53,6 +53,11 @@ using MatrixMap = Eigen::Map<Matrix>;
 /// for hidden layers with layer norm its gain and bias (out each). Mutation, copying, Adam, soft
 /// updates and checkpoints all act on that one span. Workspaces are kept between calls: after
 /// the first call at a batch size, forward() and backward() allocate nothing.
+///
+/// A batch is processed in chunks of kChunkColumns samples, on up to threads() threads: each
+/// chunk's columns go forward and back on their own, and the parameter gradient is the sum of the
+/// chunks' gradients in chunk order. The chunks depend on the batch size alone, so the results do
+/// not depend on the thread count.
 class Mlp {
  public:
   /// A network of shape `spec` with zero parameters; call init() or set parameters().
@@ -101,6 +106,9 @@ class Mlp {
   void backward(const ConstMatrixMap& grad_output, std::span<float> grads,
                 MatrixMap* grad_input = nullptr);
 
+  /// Samples per chunk of a batch (see the class comment).
+  static constexpr int kChunkColumns = 64;
+
   /// Floating-point operations of the matrix products of one forward pass (2·m·n·k each).
   [[nodiscard]] double forward_flops(int batch) const;
   /// Of one backward pass: weight gradients always, input gradients of layer 1 if asked.
@@ -111,6 +119,11 @@ class Mlp {
     std::size_t weight, bias, gain, shift;
   };
   void reserve(int batch);
+  static int chunk_count(int batch);
+  // forward() / backward() of the columns [c0, c0 + n) of the current batch; backward writes that
+  // chunk's parameter gradient into `grads` (overwritten; empty to skip).
+  void forward_columns(int c0, int n);
+  void backward_columns(int c0, int n, std::span<float> grads, MatrixMap* grad_input);
   [[nodiscard]] bool normed(int l) const { return spec_.layer_norm && l + 1 < layer_count(); }
 
   MlpSpec spec_;
@@ -121,7 +134,7 @@ class Mlp {
   int capacity_ = 0;
   int batch_ = 0;
   std::vector<AlignedVector<float>> act_, normalized_, inv_std_, delta_;
-  AlignedVector<float> input_copy_;
+  AlignedVector<float> chunk_grads_;  // the parameter gradients of chunks 1, 2, … (chunk 0's go to the caller's)
 };
 
 /// target ← τ·source + (1 − τ)·target over the whole buffer (Polyak averaging).

@@ -4,12 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <new>
 #include <vector>
+
+#include "core/compute.h"
 
 // Counts heap allocations, to check that acting with one observation allocates nothing.
 namespace {
@@ -100,6 +103,44 @@ INSTANTIATE_TEST_SUITE_P(
                       GradCase{Activation::tanh, OutputActivation::tanh, true},
                       GradCase{Activation::elu, OutputActivation::linear, true},
                       GradCase{Activation::leaky_relu, OutputActivation::linear, true}));
+
+// A batch of 150 is three chunks (64, 64, 22): its outputs are the chunks' own, its gradient the
+// chunks' gradients summed, and neither depends on the thread count, to the last bit.
+TEST(MlpTest, ABatchIsItsChunksWhateverTheThreads) {
+  Mlp net(MlpSpec{{5, 70, 3}, Activation::elu, OutputActivation::tanh, true});
+  Rng rng(9);
+  net.init(rng);
+  const int batch = 150;
+  const Matrix x = random_matrix(5, batch, rng), dy = random_matrix(3, batch, rng);
+  auto pass = [&](int c0, int n, std::vector<float>& grads, Matrix& dx) {
+    const Matrix y = net.forward(ConstMatrixMap(x.data() + 5 * c0, 5, n));
+    grads.assign(net.parameter_count(), 0.0f);
+    dx.resize(5, n);
+    MatrixMap dx_map(dx.data(), 5, n);
+    net.backward(ConstMatrixMap(dy.data() + 3 * c0, 3, n), grads, &dx_map);
+    return y;
+  };
+  std::vector<float> whole_grads, g;
+  Matrix whole_dx, dx;
+  set_threads(1);
+  const Matrix whole = pass(0, batch, whole_grads, whole_dx);
+  std::vector<float> sum(net.parameter_count(), 0.0f);
+  for (int c0 = 0; c0 < batch; c0 += Mlp::kChunkColumns) {
+    const int n = std::min(Mlp::kChunkColumns, batch - c0);
+    const Matrix y = pass(c0, n, g, dx);
+    EXPECT_TRUE(y.isApprox(whole.middleCols(c0, n), 1e-6f)) << c0;
+    EXPECT_TRUE(dx.isApprox(whole_dx.middleCols(c0, n), 1e-6f)) << c0;
+    for (std::size_t i = 0; i < sum.size(); ++i) sum[i] = c0 == 0 ? g[i] : sum[i] + g[i];
+  }
+  // Equal up to rounding: Eigen's vectorised reductions may group a chunk's sums differently
+  // inside a larger buffer.
+  for (std::size_t i = 0; i < sum.size(); ++i) EXPECT_NEAR(sum[i], whole_grads[i], 1e-5f * (1.0f + std::abs(sum[i]))) << i;
+  set_threads(2);
+  EXPECT_EQ(pass(0, batch, g, dx), whole);
+  EXPECT_EQ(g, whole_grads);
+  EXPECT_EQ(dx, whole_dx);
+  set_threads(available_cores());
+}
 
 TEST(MlpTest, ParameterLayoutAndCount) {
   Mlp plain(MlpSpec{{3, 4, 2}});

@@ -112,12 +112,13 @@ TEST(ExperimentTest, OneSeedOneRunAnotherSeedAnother) {
   }
 }
 
-// Threads run whole products (TD3's twin critics) and whole evaluations (the population, early
-// termination on), never a part of a sum: a run is the same at any count.
+// Threads run whole products (TD3's twin critics, a batch's chunks) and whole evaluations (the
+// population, early termination on), never a part of a sum: a run is the same at any count.
 TEST(ExperimentTest, TheThreadCountDoesNotChangeARun) {
   for (const std::string algo : {"td3", "aerl-td3", "erl"}) {
     SCOPED_TRACE(algo);
-    std::vector<std::string> overrides;
+    // A batch of three chunks (64 + 64 + 2 columns) for the learner's products.
+    std::vector<std::string> overrides{"batch_size=130"};
     if (algo != "td3") overrides.push_back("population_size=4");
     if (algo == "aerl-td3") overrides.insert(overrides.end(), {"stagnation_k=0", "early_termination=true", "min_steps=20"});
     set_threads(1);
