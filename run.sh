@@ -2,9 +2,11 @@
 # The AERL suite's wrapper: installs the Debian packages that are missing (only those),
 # configures and builds incrementally, then runs what was asked.
 #
-#   ./run.sh main        the main job: `aerl envs`, then AERL(TD3) vs ERL vs TD3 on Pendulum-v1 (a few minutes)
+#   ./run.sh main        the main job: `aerl envs`, then AERL(TD3) vs ERL vs TD3 on Pendulum-v1 (a few
+#                        minutes) into runs/main/, and their report (runs/main/report/index.html)
 #   ./run.sh test        build, make the parity venv, run the test suite (every label but `slow`)
 #   ./run.sh parity      only the parity tests against the reference implementations (label `parity`)
+#   ./run.sh browser     only the report page in headless Chromium (label `browser`)
 #   ./run.sh learning    only the learning regressions (label `learning`, the `slow` ones too)
 #   ./run.sh bench       build and run the benchmarks; JSON under bench/results/<machine>/
 #   ./run.sh build       configure and build only
@@ -14,15 +16,18 @@ set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 packages=(build-essential cmake ninja-build libeigen3-dev libbullet-dev libbox2d-dev
-          libtinyxml2-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libbenchmark-dev libgtest-dev)
+          libtinyxml2-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libbenchmark-dev libgtest-dev
+          python3-matplotlib)
+# What only the tests need besides: the browser of the `browser` label.
+test_packages=(chromium)
 
 usage() {
   awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "${BASH_SOURCE[0]}"
 }
 
-install_missing() {
+install_missing() {  # PACKAGE...
   local missing=()
-  for p in "${packages[@]}"; do
+  for p in "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -36,7 +41,7 @@ install_missing() {
 }
 
 build() {
-  install_missing
+  install_missing "${packages[@]}"
   local flags=()
   if [ "${AERL_SANITIZE:-0}" = 1 ]; then
     build_dir=${AERL_BUILD_DIR:-$root/build-asan}
@@ -88,11 +93,14 @@ case "$cmd" in
     echo
     # AERL(TD3) as the paper runs it on Pendulum (no early termination), its early-termination
     # variant (m = 50), ERL and TD3, with one budget and seed.
-    "$build_dir/cli/aerl" compare --env Pendulum-v1 --steps 30000 --seed 0 \
+    "$build_dir/cli/aerl" compare --env Pendulum-v1 --steps 30000 --seed 0 --out runs/main \
       --algos aerl-td3,aerl-td3:early_termination=true,erl,td3 "$@"
+    echo
+    "$build_dir/cli/aerl" report runs/main --out runs/main/report
     ;;
   test)
     build
+    install_missing "${test_packages[@]}"
     parity_venv
     ctest --test-dir "$build_dir" --output-on-failure -j "${AERL_JOBS:-$(nproc)}" -LE slow "$@"
     ;;
@@ -100,6 +108,11 @@ case "$cmd" in
     build
     parity_venv
     ctest --test-dir "$build_dir" --output-on-failure -L parity "$@"
+    ;;
+  browser)
+    build
+    install_missing "${test_packages[@]}"
+    ctest --test-dir "$build_dir" --output-on-failure -L browser "$@"
     ;;
   learning)
     build

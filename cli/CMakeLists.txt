@@ -6,6 +6,7 @@ add_executable(aerl
   envs_command.cc
   action_replay.cc
   policy_factory.cc
+  progress_output.cc
   report_command.cc
   rollout_command.cc
   spec_json.cc

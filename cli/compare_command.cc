@@ -1,8 +1,6 @@
 // `aerl compare`: trains several algorithms on one env with the same budget and seed, then
 // prints their final scores, wall-clock, environment steps and what early termination saved.
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -10,6 +8,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/progress_output.h"
 #include "cli/stop_signal.h"
 #include "cli/train_summary.h"
 #include "core/data_dir.h"
@@ -31,7 +30,7 @@ struct CompareOptions {
 
 // "name[:key=value[:key=value...]]" → the algorithm name and its overrides.
 TrainRequest entry_request(const CompareOptions& c, const std::string& entry) {
-  TrainRequest r{.force = true, .show_progress = ::isatty(STDERR_FILENO) == 1};
+  TrainRequest r{.force = true, .progress = stderr_progress()};
   ExperimentSpec& o = r.experiment;
   std::stringstream parts(entry);
   std::getline(parts, o.algo, ':');

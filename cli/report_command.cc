@@ -1,29 +1,71 @@
 // `aerl report`: tabulates runs — the final evaluation per seed and over seeds, what early
 // termination saved and how σ moved — grouped by environment, algorithm and budget, as a
-// Markdown table.
+// Markdown table; with --out, writes the whole report (Table 1 beside the paper, figures, HTML).
 
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "cli/commands.h"
+#include "core/data_dir.h"
+#include "run/bootstrap.h"
 #include "run/report.h"
+#include "run/report_dir.h"
 
 namespace aerl::cli {
+namespace {
+
+/// The options of one `aerl report` call.
+struct ReportCommand {
+  std::vector<std::filesystem::path> paths;
+  std::filesystem::path out;
+  bool no_plots = false;
+};
+
+void run(const ReportCommand& c) {
+  const std::vector<RunRecord> runs = collect_runs(c.paths);
+  if (c.out.empty()) {
+    std::fputs(markdown_table(group_runs(runs)).c_str(), stdout);
+    return;
+  }
+  std::vector<std::string> sources;
+  for (const auto& p : c.paths) sources.push_back(p.string());
+  const ReportFiles files =
+      write_report(runs, sources, c.out, {.plots = !c.no_plots, .bootstrap = {}, .reference_dir = data_path("reference")});
+  std::fputs(files.tables.c_str(), stdout);
+  const std::string figures = c.no_plots ? "figures not drawn: --no-plots" : std::to_string(files.images.size()) + " figures";
+  std::printf("\nreport: %s (%s; tables also in %s)\n", files.index.string().c_str(), figures.c_str(),
+              files.markdown.string().c_str());
+}
+
+}  // namespace
 
 void add_report_command(CLI::App& app) {
-  auto paths = std::make_shared<std::vector<std::filesystem::path>>();
+  auto c = std::make_shared<ReportCommand>();
   auto* cmd = app.add_subcommand(
-      "report", "Tabulate runs (Markdown): final evaluation by seed and over seeds, steps saved, σ's path");
-  cmd->add_option("runs", *paths, "Run directories, or directories holding run directories")->required();
+      "report", "Tabulate runs (Markdown); with --out, write a report: Table 1 beside the paper, learning curves, σ, steps");
+  cmd->add_option("runs", c->paths, "Run directories, or directories holding run directories")->required();
+  cmd->add_option("--out", c->out, "Write the report into this directory: index.html, report.md, data/figures.json, PNGs");
+  cmd->add_flag("--no-plots", c->no_plots, "With --out: write the tables and the figures' data, draw no PNG");
+  const BootstrapSettings bootstrap;
   cmd->footer(
       "Runs are grouped by environment, algorithm, configuration and budget; runs of one algorithm configured\n"
       "differently are labelled with the keys whose values differ among them. The final evaluation is\n"
-      "progress.csv's last row (5 episodes without noise), marked when that row is short of the budget;\n"
-      "± is the population std over seeds; population steps saved is the share early termination saved\n"
-      "of what the population's evaluations would have taken.");
-  cmd->callback([paths] { std::fputs(markdown_table(group_runs(collect_runs(*paths))).c_str(), stdout); });
+      "progress.csv's last row (5 episodes without noise), marked when that row is short of or past the\n"
+      "budget; ± is the population std over seeds; population steps saved is the share early termination\n"
+      "saved of what the population's evaluations would have taken.\n"
+      "With --out: Table 1 adds the interquartile mean with a 95% percentile bootstrap interval (" +
+      std::to_string(bootstrap.resamples) + "\nresamples, seed " + std::to_string(bootstrap.seed) +
+      ") and the paper's and the RL Baselines3 Zoo's scores (data/reference/); the figures\n"
+      "(learning curves against steps and wall-clock with 95% bootstrap bands on a common step grid, σ,\n"
+      "ablations, the RL actor's and the population's steps) are drawn by data/scripts/plot_report.py with\n"
+      "matplotlib, run by $AERL_PYTHON or else /usr/bin/python3 (Debian's python3-matplotlib).");
+  cmd->callback([c] {
+    if (c->no_plots && c->out.empty()) throw std::invalid_argument("--no-plots needs --out DIR");
+    run(*c);
+  });
 }
 
 }  // namespace aerl::cli

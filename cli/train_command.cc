@@ -1,11 +1,10 @@
 // `aerl train`: trains an algorithm on an environment with a preset, writing runs/<name>/.
 
-#include <unistd.h>
-
 #include <memory>
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/progress_output.h"
 #include "cli/stop_signal.h"
 #include "cli/train_summary.h"
 #include "core/data_dir.h"
@@ -32,7 +31,7 @@ void add_train_command(CLI::App& app) {
   cmd->callback([r, out, presets] {
     r->out = *out;
     r->experiment.presets = *presets;
-    r->show_progress = ::isatty(STDERR_FILENO) == 1;
+    r->progress = stderr_progress();
     print_summary(train(*r, install_stop_handlers()));
   });
 }

@@ -1,5 +1,6 @@
 # aerl_run: experiments built from names, presets and overrides; one run end to end; the run
-# directory's files; reading runs for reports. The only library that wires algorithms to envs.
+# directory's files; reading runs for reports, their statistics, figures' data and pages. The only
+# library that wires algorithms to envs.
 
 # Facts of this build for config.json; refreshed whenever CMake configures (run.sh does so each build).
 execute_process(COMMAND git describe --always --dirty --abbrev=12
@@ -16,9 +17,19 @@ endif()
 configure_file(build_info.h.in "${PROJECT_BINARY_DIR}/generated/run/build_info.h" @ONLY)
 
 add_library(aerl_run
+  bootstrap.cc
   experiment.cc
+  learning_curves.cc
+  order_stats.cc
+  plot_script.cc
+  published_scores.cc
   report.cc
+  report_dir.cc
+  report_figures.cc
+  report_html.cc
   run_dir.cc
+  table1.cc
+  text_table.cc
   trainer.cc
   training.cc
 )

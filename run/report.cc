@@ -12,13 +12,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string budget_text(long steps) {
-  if (steps == 0) return "0";
-  if (steps % 1'000'000 == 0) return std::to_string(steps / 1'000'000) + "M";
-  if (steps % 1000 == 0) return std::to_string(steps / 1000) + "k";
-  return std::to_string(steps);
-}
-
 std::string format(const char* pattern, auto... values) {
   char text[128];
   std::snprintf(text, sizeof text, pattern, values...);
@@ -73,7 +66,7 @@ std::vector<std::string> variant_labels(const std::vector<RunRecord>& runs) {
 
 ReportRow make_row(const std::vector<const RunRecord*>& members) {
   const RunRecord& first = *members.front();
-  ReportRow row{.env = first.env, .budget = first.budget};
+  ReportRow row{.env = first.env, .algo = first.algo, .budget = first.budget, .runs = members};
   std::vector<double> finals, bests, walls;
   StepAccount steps;
   for (const RunRecord* r : members) {
@@ -94,6 +87,13 @@ ReportRow make_row(const std::vector<const RunRecord*>& members) {
 }
 
 }  // namespace
+
+std::string budget_text(long steps) {
+  if (steps == 0) return "0";
+  if (steps % 1'000'000 == 0) return std::to_string(steps / 1'000'000) + "M";
+  if (steps % 1000 == 0) return std::to_string(steps / 1000) + "k";
+  return std::to_string(steps);
+}
 
 std::vector<RunRecord> collect_runs(const std::vector<fs::path>& paths) {
   std::vector<RunRecord> runs;
@@ -127,11 +127,10 @@ std::vector<ReportRow> group_runs(const std::vector<RunRecord>& runs) {
   return rows;
 }
 
-std::string markdown_table(const std::vector<ReportRow>& rows) {
-  std::string out =
-      "| env | algorithm | budget | final evaluation by seed | mean ± std over seeds | best evaluation, mean | "
-      "wall s, mean | population steps saved | σ by seed: first → last [min, max], generations (increases) |\n"
-      "|---|---|---|---|---|---|---|---|---|\n";
+TextTable runs_table(const std::vector<ReportRow>& rows) {
+  TextTable table{{"env", "algorithm", "budget", "final evaluation by seed", "mean ± std over seeds",
+                   "best evaluation, mean", "wall s, mean", "population steps saved",
+                   "σ by seed: first → last [min, max], generations (increases)"}};
   for (const ReportRow& row : rows) {
     std::string by_seed, sigma;
     for (const SeedResult& s : row.seeds) {
@@ -144,12 +143,15 @@ std::string markdown_table(const std::vector<ReportRow>& rows) {
                         static_cast<unsigned long long>(s.seed), p.first, p.last, p.min, p.max, p.generations, p.increases);
       }
     }
-    const std::string saved = row.saved_fraction ? format("%.1f%%", 100.0 * *row.saved_fraction) : "–";
-    out += "| " + row.env + " | " + row.label + " | " + budget_text(row.budget) + " | " + by_seed + " | " +
-           format("%.1f ± %.1f", row.final_eval.mean, row.final_eval.std) + " | " + format("%.1f", row.best_eval_mean) +
-           " | " + format("%.0f", row.wall_s_mean) + " | " + saved + " | " + (sigma.empty() ? "–" : sigma) + " |\n";
+    table.rows.push_back({row.env, row.label, budget_text(row.budget), by_seed,
+                          format("%.1f ± %.1f", row.final_eval.mean, row.final_eval.std),
+                          format("%.1f", row.best_eval_mean), format("%.0f", row.wall_s_mean),
+                          row.saved_fraction ? format("%.1f%%", 100.0 * *row.saved_fraction) : "–",
+                          sigma.empty() ? "–" : sigma});
   }
-  return out;
+  return table;
 }
+
+std::string markdown_table(const std::vector<ReportRow>& rows) { return markdown(runs_table(rows)); }
 
 }  // namespace aerl

@@ -1,7 +1,7 @@
 #pragma once
 /// @file Reading runs for a report and grouping them: by environment, algorithm variant and
 /// budget, with the final evaluation by seed and over seeds, what early termination saved and
-/// how σ moved; and that table as Markdown.
+/// how σ moved; and that table as text cells and as Markdown.
 
 #include <filesystem>
 #include <optional>
@@ -11,8 +11,12 @@
 #include "algos/algorithm.h"
 #include "core/stats.h"
 #include "run/run_dir.h"
+#include "run/text_table.h"
 
 namespace aerl {
+
+/// A step count as the tables write it: 30000 → "30k", 2000000 → "2M", 1150 → "1150".
+std::string budget_text(long steps);
 
 /// Every run under `paths`: each is a run directory or a directory of run directories (those
 /// read in name order). Throws std::runtime_error naming a path that is neither, or a run that
@@ -42,6 +46,7 @@ struct ReportRow {
   /// The algorithm and, where runs of one env, algorithm and budget were configured differently,
   /// the keys whose values differ among them, e.g. "aerl-td3 (adaptive_sigma=false)".
   std::string label;
+  std::string algo;                 ///< The algorithm alone, e.g. "aerl-td3".
   long budget = 0;                  ///< Step budget.
   std::vector<SeedResult> seeds;    ///< By seed, ascending.
   MeanStd final_eval;               ///< Over seeds (ddof 0).
@@ -50,12 +55,21 @@ struct ReportRow {
   /// Share of the population's steps early termination saved, summed over seeds (none for the
   /// RL baselines).
   std::optional<double> saved_fraction;
+  /// The row's runs, by seed: they point into the vector given to group_runs, which must outlive
+  /// the row.
+  std::vector<const RunRecord*> runs;
 };
 
-/// The rows of `runs`, ordered by environment, label and budget.
+/// The rows of `runs`, ordered by environment, label and budget; each row points to its runs in
+/// `runs`.
 std::vector<ReportRow> group_runs(const std::vector<RunRecord>& runs);
 
-/// The rows as one Markdown table.
+/// The rows as a table: env, algorithm, budget, each seed's final evaluation (flagged when its
+/// steps are short of or past the budget), mean ± std, best evaluation, wall-clock, population
+/// steps saved and each seed's σ path.
+TextTable runs_table(const std::vector<ReportRow>& rows);
+
+/// runs_table as Markdown.
 std::string markdown_table(const std::vector<ReportRow>& rows);
 
 }  // namespace aerl

@@ -44,15 +44,15 @@ std::vector<ProgressRow> progress_rows(const CsvTable& table, const fs::path& fi
   return rows;
 }
 
-// The step account of the table's last row; the columns an algorithm does not log stay 0.
-StepAccount last_step_account(const CsvTable& table, long steps) {
+// The step account of the table's row `row`; the columns an algorithm does not log stay 0.
+StepAccount step_account(const CsvTable& table, std::size_t row, long steps) {
   StepAccount account{.rl_steps = steps};
   const std::vector<std::string> names = StepAccount::columns();
   long* fields[] = {&account.rl_steps,        &account.pop_steps,       &account.evals_stopped,
                     &account.steps_discarded, &account.pop_steps_saved, &account.generations};
   for (std::size_t k = 0; k < names.size(); ++k) {
     const int c = table.column(names[k]);
-    if (c >= 0 && !std::isnan(table.rows.back()[c])) *fields[k] = static_cast<long>(table.rows.back()[c]);
+    if (c >= 0 && !std::isnan(table.rows[row][c])) *fields[k] = static_cast<long>(table.rows[row][c]);
   }
   return account;
 }
@@ -123,7 +123,8 @@ RunRecord read_run(const fs::path& dir) {
   if (progress.rows.empty()) throw std::runtime_error("'" + progress_file.string() + "' has no evaluation yet");
   r.progress = progress_rows(progress, progress_file);
   r.population = progress.column(StepAccount::columns()[1]) >= 0;
-  r.steps = last_step_account(progress, r.progress.back().steps);
+  for (std::size_t i = 0; i < r.progress.size(); ++i) r.accounts.push_back(step_account(progress, i, r.progress[i].steps));
+  r.steps = r.accounts.back();
   r.generations = generation_rows(dir / kGenerationsFile);
   return r;
 }

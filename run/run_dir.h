@@ -68,6 +68,8 @@ struct RunRecord {
   std::vector<ProgressRow> progress;  ///< One row per evaluation, at least one.
   /// The step account of the last row (RL baselines: only rl_steps is known, the rest 0).
   StepAccount steps;
+  /// The step account at each row of `progress`, as `steps` is for the last.
+  std::vector<StepAccount> accounts;
   bool population = false;                   ///< Whether the algorithm has a population.
   std::vector<GenerationRecord> generations;  ///< sigma.csv's rows that carry a σ (none for ERL).
 };

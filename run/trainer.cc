@@ -1,6 +1,7 @@
 #include "run/trainer.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -13,6 +14,16 @@ namespace aerl {
 namespace {
 // Stream of the evaluation episodes' seeds, apart from every training stream.
 constexpr std::uint64_t kEvalStream = 0xE7A1;
+
+// A duration as a progress line shows it: "42s", "3m05s", "1h02m".
+std::string duration_text(double seconds) {
+  const long s = std::lround(std::max(seconds, 0.0));
+  char text[32];
+  if (s < 60) std::snprintf(text, sizeof text, "%lds", s);
+  else if (s < 3600) std::snprintf(text, sizeof text, "%ldm%02lds", s / 60, s % 60);
+  else std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, s / 60 % 60);
+  return text;
+}
 }  // namespace
 
 void TrainerConfig::validate() const {
@@ -32,7 +43,7 @@ Trainer::Trainer(TrainerConfig config, Algorithm& algorithm, Env& eval_env, RunD
   config_.validate();
 }
 
-TrainResult Trainer::run(const std::atomic<bool>& stop, bool show_progress) {
+TrainResult Trainer::run(const std::atomic<bool>& stop, ProgressOutput progress) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
@@ -44,6 +55,12 @@ TrainResult Trainer::run(const std::atomic<bool>& stop, bool show_progress) {
 
   TrainResult result;
   bool has_best = false;
+  const std::string run_id = dir_.path().string();
+  auto eta = [&](double fps) { return duration_text((config_.steps - result.steps) / std::max(fps, 1e-9)); };
+  if (progress == ProgressOutput::lines) {
+    std::fprintf(stderr, "%s: 0/%ld steps, no evaluation yet (the first at %ld steps)\n", run_id.c_str(), config_.steps,
+                 std::min(config_.eval_every, config_.steps));
+  }
   auto evaluate = [&] {
     MlpPolicy policy(std::make_shared<Mlp>(algorithm_.evaluation_actor()), spec.observation_space.size(),
                      spec.action_space);
@@ -62,6 +79,11 @@ TrainResult Trainer::run(const std::atomic<bool>& stop, bool show_progress) {
       result.best_eval_mean = stats.mean;
     }
     dir_.save_checkpoints(algorithm_.evaluation_actor(), best);
+    if (progress == ProgressOutput::lines) {
+      const double fps = result.steps / std::max(wall, 1e-9);
+      std::fprintf(stderr, "%s: %ld/%ld steps, %.0f steps/s, eval %.1f, ETA %s\n", run_id.c_str(), result.steps,
+                   config_.steps, fps, stats.mean, eta(fps).c_str());
+    }
   };
 
   long next_eval = config_.eval_every;
@@ -75,16 +97,19 @@ TrainResult Trainer::run(const std::atomic<bool>& stop, bool show_progress) {
       evaluated_at = result.steps;
       while (next_eval <= result.steps) next_eval += config_.eval_every;
     }
-    if (show_progress && elapsed() - last_print >= 0.5) {
+    if (progress == ProgressOutput::terminal && elapsed() - last_print >= 0.5) {
       last_print = elapsed();
       const double fps = result.steps / std::max(last_print, 1e-9);
-      std::fprintf(stderr, "\r%ld/%ld steps  %.0f steps/s  last eval %.1f  %.0fs left   ", result.steps,
-                   config_.steps, fps, result.final_eval_mean, (config_.steps - result.steps) / std::max(fps, 1e-9));
+      char eval[48];
+      if (has_best) std::snprintf(eval, sizeof eval, "last eval %.1f", result.final_eval_mean);
+      else std::snprintf(eval, sizeof eval, "no evaluation yet");
+      std::fprintf(stderr, "\r%ld/%ld steps  %.0f steps/s  %s  %s left   ", result.steps, config_.steps, fps, eval,
+                   eta(fps).c_str());
     }
   }
   result.interrupted = result.steps < config_.steps;
   if (evaluated_at != result.steps) evaluate();
-  if (show_progress) std::fprintf(stderr, "\n");
+  if (progress == ProgressOutput::terminal) std::fprintf(stderr, "\n");
   result.episodes = algorithm_.episodes();
   result.wall_s = elapsed();
   return result;

@@ -22,6 +22,17 @@ struct TrainerConfig {
   ConfigFields fields();
 };
 
+/// Where a run's progress goes.
+enum class ProgressOutput {
+  none,      ///< Nowhere.
+  /// One line on stderr rewritten in place (for a terminal): steps, steps/s, the last evaluation
+  /// ("no evaluation yet" before the first) and the time left.
+  terminal,
+  /// One line on stderr per evaluation (for a log file or a pipe): run id, steps, steps/s, the
+  /// evaluation's mean return and the time left; and one line when the run starts.
+  lines,
+};
+
 /// How a run ended.
 struct TrainResult {
   long steps = 0;              ///< Environment steps taken.
@@ -46,9 +57,9 @@ class Trainer {
   Trainer(TrainerConfig config, Algorithm& algorithm, Env& eval_env, RunDir& dir, std::uint64_t seed,
           bool generations);
 
-  /// Trains until the budget is spent or `stop` becomes true; a progress line goes to stderr
-  /// when `show_progress`.
-  TrainResult run(const std::atomic<bool>& stop, bool show_progress);
+  /// Trains until the budget is spent or `stop` becomes true, reporting progress as `progress`
+  /// says (the run id of its lines is the run directory).
+  TrainResult run(const std::atomic<bool>& stop, ProgressOutput progress = ProgressOutput::none);
 
  private:
   TrainerConfig config_;

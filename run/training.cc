@@ -51,7 +51,7 @@ TrainSummary train(const TrainRequest& request, const std::atomic<bool>& stop) {
   Trainer trainer(experiment.trainer, *experiment.algorithm, *experiment.eval_env, dir, request.experiment.seed,
                   population);
   TrainSummary summary{.experiment = request.experiment, .dir = dir.path(), .population = population};
-  summary.result = trainer.run(stop, request.show_progress);
+  summary.result = trainer.run(stop, request.progress);
   summary.steps = experiment.algorithm->step_account();
   return summary;
 }

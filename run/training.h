@@ -16,7 +16,7 @@ struct TrainRequest {
   ExperimentSpec experiment;  ///< What to train.
   std::filesystem::path out;  ///< Run directory (empty: default_run_dir(experiment)).
   bool force = false;         ///< Overwrite a run already in `out`.
-  bool show_progress = false;  ///< A progress line on stderr while it trains.
+  ProgressOutput progress = ProgressOutput::none;  ///< Where its progress goes while it trains.
 };
 
 /// How a run went.

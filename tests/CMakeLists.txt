@@ -1,5 +1,7 @@
-# GoogleTest programs, one per module, mirroring the source tree; the parity tests in parity/.
+# GoogleTest programs, one per module, mirroring the source tree; the parity tests in parity/, the
+# report page in a browser in browser/.
 include(GoogleTest)
+add_subdirectory(browser)
 add_subdirectory(parity)
 
 # aerl_add_test(NAME SOURCES ... LIBS ... LABELS ...): a test program whose tests ctest
@@ -39,7 +41,9 @@ aerl_add_test(algos_test
   SOURCES algos/actor_critic_test.cc algos/aerl_test.cc algos/erl_test.cc algos/presets_test.cc
   LIBS aerl_run LABELS unit)
 aerl_add_test(run_test
-  SOURCES run/experiment_test.cc run/run_dir_test.cc run/trainer_test.cc run/training_test.cc
+  SOURCES run/bootstrap_test.cc run/experiment_test.cc run/learning_curves_test.cc run/order_stats_test.cc
+          run/published_scores_test.cc run/report_figures_test.cc run/run_dir_test.cc run/table1_test.cc
+          run/trainer_test.cc run/training_test.cc
   LIBS aerl_run LABELS unit)
 aerl_add_test(learning_test SOURCES algos/learning_test.cc LIBS aerl_run LABELS learning)
 aerl_add_test(sparse_reward_test SOURCES algos/sparse_reward_test.cc LIBS aerl_run LABELS learning slow)

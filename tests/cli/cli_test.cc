@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -36,7 +37,7 @@ class CliTest : public aerl::testing::TempDirTest {
  protected:
   Result run(const std::string& args) {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string command = std::string(AERL_BINARY) + " " + args + " >" + out.string() +
+    const std::string command = env_ + std::string(AERL_BINARY) + " " + args + " >" + out.string() +
                                 " 2>" + err.string() + " </dev/null";
     const int status = std::system(command.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
@@ -50,6 +51,8 @@ class CliTest : public aerl::testing::TempDirTest {
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
     EXPECT_NE(r.err.find(needle), std::string::npos) << args << "\n" << r.err;
   }
+
+  std::string env_;  ///< Variable assignments put before the program, e.g. "AERL_PYTHON=x ".
 };
 
 TEST_F(CliTest, HelpOnEveryCommand) {
@@ -314,6 +317,129 @@ TEST_F(CliTest, ReportGroupsSeedsAndRefusesWhatIsNotARun) {
   expect_usage_error("report " + (dir_ / "empty").string(), "holds no run");
   std::ofstream(dir_ / "runs" / "0" / "progress.csv") << "steps,eval_mean\n10,oops\n";
   expect_usage_error("report " + (dir_ / "runs").string(), "'oops' is not a number");
+}
+
+TEST_F(CliTest, TrainSpeaksOncePerEvaluationWhenStderrIsNotATerminal) {
+  const std::string out = (dir_ / "td3").string();
+  const Result r = run("train --algo td3 --env Pendulum-v1 --steps 400 --eval-every 200 --set actor_hidden=[8]"
+                       " --set critic_hidden=[8] --set eval_episodes=1 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<std::string> lines;
+  std::stringstream err(r.err);
+  for (std::string line; std::getline(err, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 3u) << r.err;
+  EXPECT_EQ(lines[0], out + ": 0/400 steps, no evaluation yet (the first at 200 steps)");
+  const std::regex evaluation(out + R"(: (200|400)/400 steps, \d+ steps/s, eval -?\d+\.\d, ETA \d+s)");
+  EXPECT_TRUE(std::regex_match(lines[1], evaluation)) << lines[1];
+  EXPECT_TRUE(std::regex_match(lines[2], evaluation)) << lines[2];
+  EXPECT_NE(lines[2].find(" 400/400 "), std::string::npos) << lines[2];
+}
+
+// The fixture of the report: two algorithms × two seeds, the AERL runs with a sigma.csv.
+class ReportCliTest : public CliTest {
+ protected:
+  void SetUp() override {
+    CliTest::SetUp();
+    const std::string tiny = " --env Pendulum-v1 --eval-every 200 --set actor_hidden=[8] --set critic_hidden=[8]"
+                             " --set eval_episodes=1";
+    for (const char* seed : {"0", "1"}) {
+      ASSERT_EQ(run(std::string("train --algo td3 --steps 400 --seed ") + seed + tiny + " --out " +
+                    (dir_ / "runs" / (std::string("td3-s") + seed)).string()).code, 0);
+      // 600 steps: the RL actor's episode and both individuals' make one whole generation.
+      ASSERT_EQ(run(std::string("train --algo aerl-td3 --steps 600 --seed ") + seed + tiny +
+                    " --set stagnation_k=0 --set population_size=2 --set elite_fraction=0.5 --out " +
+                    (dir_ / "runs" / (std::string("aerl-s") + seed)).string()).code, 0);
+    }
+  }
+
+  // The final evaluation (eval_mean of the last row) of the run in runs/`name`.
+  double final_eval(const std::string& name) {
+    std::ifstream progress(dir_ / "runs" / name / "progress.csv");
+    std::string line, last;
+    while (std::getline(progress, line)) last = line;
+    std::stringstream cells(last);
+    std::string cell;
+    for (int column = 0; column <= 4; ++column) std::getline(cells, cell, ',');
+    return std::stod(cell);
+  }
+
+  // Every src="…" and href="…" of a page.
+  static std::vector<std::string> references(const std::string& html) {
+    std::vector<std::string> refs;
+    const std::regex ref(R"re((src|href)="([^"]*)")re");
+    for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator(); ++it) {
+      refs.push_back((*it)[2]);
+    }
+    return refs;
+  }
+};
+
+TEST_F(ReportCliTest, ReportDrawsEveryFigureAndItsPageReferencesOnlyFilesThatExist) {
+  const fs::path out = dir_ / "report";
+  const Result r = run("report " + (dir_ / "runs").string() + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("report: " + (out / "index.html").string() + " (4 figures;"), std::string::npos) << r.out;
+
+  std::ifstream figures_file(out / "data" / "figures.json");
+  const nlohmann::json figures = nlohmann::json::parse(figures_file)["figures"];
+  std::vector<std::string> kinds;
+  for (const auto& f : figures) {
+    kinds.push_back(f["kind"]);
+    const std::string png = slurp(out / f["file"].get<std::string>());
+    ASSERT_GT(png.size(), 1000u) << f["file"];
+    EXPECT_EQ(png.substr(1, 3), "PNG") << f["file"];
+  }
+  EXPECT_EQ(kinds, (std::vector<std::string>{"curves", "curves", "sigma", "steps"}));
+
+  const std::string html = slurp(out / "index.html");
+  const std::vector<std::string> refs = references(html);
+  EXPECT_EQ(refs.size(), figures.size());
+  for (const std::string& ref : refs) {
+    EXPECT_EQ(ref.find(':'), std::string::npos) << "a relative file, no URL: " << ref;
+    EXPECT_TRUE(fs::exists(out / ref)) << ref;
+  }
+
+  // Table 1's numbers recomputed from the runs' files: two seeds, so the IQM is the mean and its
+  // bootstrap interval spans the two values.
+  for (const char* algo : {"td3", "aerl"}) {
+    const double a = final_eval(std::string(algo) + "-s0"), b = final_eval(std::string(algo) + "-s1");
+    char expected[240];
+    std::snprintf(expected, sizeof expected, "| %.1f ± %.1f | %.1f [%.1f, %.1f] |", (a + b) / 2, std::abs(a - b) / 2,
+                  (a + b) / 2, std::min(a, b), std::max(a, b));
+    EXPECT_NE(r.out.find(expected), std::string::npos) << expected << "\n" << r.out;
+    std::snprintf(expected, sizeof expected, "<td>%.1f ± %.1f</td><td>%.1f [%.1f, %.1f]</td>", (a + b) / 2,
+                  std::abs(a - b) / 2, (a + b) / 2, std::min(a, b), std::max(a, b));
+    EXPECT_NE(html.find(expected), std::string::npos) << "the page has them too: " << expected;
+  }
+  EXPECT_NE(r.out.find("| Pendulum-v1 | td3 | 400 | 2 | 400 | "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| TD3 -153 ± 24, budget not stated | TD3 -151.9 ± 90.2 at 20k |"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out / "report.md"));
+}
+
+TEST_F(ReportCliTest, NoPlotsWritesTheTablesAndNoImage) {
+  const fs::path out = dir_ / "tables";
+  const Result r = run("report " + (dir_ / "runs").string() + " --out " + out.string() + " --no-plots");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("report: " + (out / "index.html").string() + " (figures not drawn: --no-plots;"), std::string::npos)
+      << r.out;
+  const std::string html = slurp(out / "index.html");
+  EXPECT_TRUE(references(html).empty()) << html;
+  EXPECT_NE(html.find("Table 1"), std::string::npos);
+  EXPECT_NE(slurp(out / "report.md").find("| Pendulum-v1 | aerl-td3 | 600 | 2 |"), std::string::npos);
+  for (const auto& entry : fs::directory_iterator(out)) EXPECT_NE(entry.path().extension(), ".png") << entry.path();
+  expect_usage_error("report --no-plots " + (dir_ / "runs").string(), "--no-plots needs --out");
+}
+
+TEST_F(ReportCliTest, MissingPlottingStackIsOneLineNamingThePackage) {
+  env_ = "AERL_PYTHON=" + (dir_ / "no-python").string() + " ";
+  expect_usage_error("report " + (dir_ / "runs").string() + " --out " + (dir_ / "a").string(), "python3-matplotlib");
+  // A Python without its site packages (-S) cannot import Debian's matplotlib.
+  const fs::path bare = dir_ / "bare-python";
+  std::ofstream(bare) << "#!/bin/sh\nexec /usr/bin/python3 -S \"$@\"\n";
+  fs::permissions(bare, fs::perms::owner_all);
+  env_ = "AERL_PYTHON=" + bare.string() + " ";
+  expect_usage_error("report " + (dir_ / "runs").string() + " --out " + (dir_ / "b").string(),
+                     "matplotlib cannot be imported by '" + bare.string() + "': install Debian's python3-matplotlib");
 }
 
 }  // namespace

@@ -66,7 +66,7 @@ TEST_F(TrainerTest, EvaluatesEveryEStepsAndWritesCompleteFiles) {
   RunDir dir(dir_, false);
   Trainer trainer(TrainerConfig{.steps = 100, .eval_every = 30, .eval_episodes = 2}, algo, eval_env, dir, 3, false);
   std::atomic<bool> stop{false};
-  const TrainResult r = trainer.run(stop, false);
+  const TrainResult r = trainer.run(stop);
   EXPECT_EQ(r.steps, 100);
   EXPECT_EQ(r.episodes, 10);
   EXPECT_FALSE(r.interrupted);
@@ -89,7 +89,7 @@ TEST_F(TrainerTest, StopRequestEndsWithAFinalEvaluation) {
   RunDir dir(dir_, false);
   Trainer trainer(TrainerConfig{.steps = 1000, .eval_every = 500, .eval_episodes = 1}, algo, eval_env, dir, 3, false);
   std::atomic<bool> stop{true};
-  const TrainResult r = trainer.run(stop, false);
+  const TrainResult r = trainer.run(stop);
   EXPECT_TRUE(r.interrupted);
   EXPECT_EQ(r.steps, 0);
   EXPECT_EQ(lines(dir_ / "progress.csv").size(), 2u);
