@@ -3,10 +3,13 @@
 # configures and builds incrementally, then runs what was asked.
 #
 #   ./run.sh main        the main job: `aerl envs`, then AERL(TD3) vs ERL vs TD3 on Pendulum-v1 (a few minutes)
-#   ./run.sh test        build, make the parity venv, run the test suite (every label but `slow`)
+#   ./run.sh test        build, make the parity venv, run the test suite (every label but `slow` and `torch`)
 #   ./run.sh parity      only the parity tests against the reference implementations (label `parity`)
+#   ./run.sh torch       make the PyTorch venv, run the learners' check against PyTorch (label `torch`)
 #   ./run.sh learning    only the learning regressions (label `learning`, the `slow` ones too)
 #   ./run.sh bench       build and run the benchmarks; JSON under bench/results/<machine>/
+#   ./run.sh peers       TD3 updates/s of ours beside PyTorch's and Stable-Baselines3's (bench/peers/);
+#                        JSON in bench/results/<machine>/peers.json
 #   ./run.sh build       configure and build only
 # Environment: AERL_BUILD_DIR (default build/), AERL_SANITIZE=1 (ASan+UBSan build in build-asan/),
 #              AERL_NATIVE=1 (-march=native), AERL_JOBS (default: number of cores).
@@ -54,24 +57,31 @@ build() {
   cmake --build "$build_dir" -j "${AERL_JOBS:-$(nproc)}"
 }
 
-# The virtual environment of the parity tests: the pinned references of tests/parity/requirements.txt,
-# made once under the build tree and remade when that file changes.
-parity_venv() {
-  local venv="$build_dir/parity-venv" requirements="$root/tests/parity/requirements.txt"
+# make_venv NAME REQUIREMENTS WHAT: the virtual environment build/NAME with the pinned packages of
+# REQUIREMENTS (for WHAT, named in messages), made once under the build tree and remade when that
+# file changes.
+make_venv() {
+  local venv="$build_dir/$1" requirements="$root/$2" what=$3
   if [ -f "$venv/requirements.txt" ] && cmp -s "$requirements" "$venv/requirements.txt"; then return 0; fi
-  echo "run.sh: installing the parity references into ${venv#"$root"/} (once)" >&2
+  echo "run.sh: installing $what into ${venv#"$root"/} (once)" >&2
   rm -rf "$venv"
   if ! python3 -m venv "$venv" 2>/dev/null; then
     [ "$(id -u)" -eq 0 ] && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends python3-venv >/dev/null
     /usr/bin/python3 -m venv "$venv" || { echo "run.sh: cannot create a Python venv (python3-venv)" >&2; exit 2; }
   fi
   if ! "$venv/bin/pip" install -q --disable-pip-version-check -r "$requirements"; then
-    echo "run.sh: the parity references could not be installed from PyPI (see above); tests/parity needs them" >&2
+    echo "run.sh: $what could not be installed from PyPI (see above); ${2%/*} needs them" >&2
     rm -rf "$venv"
     exit 2
   fi
   cp "$requirements" "$venv/requirements.txt"
 }
+
+# The parity tests' references (tests/parity/requirements.txt).
+parity_venv() { make_venv parity-venv tests/parity/requirements.txt "the parity references"; }
+
+# PyTorch and Stable-Baselines3 (tests/torch/requirements.txt), for the `torch` tests and the peers.
+torch_venv() { make_venv torch-venv tests/torch/requirements.txt "PyTorch and Stable-Baselines3"; }
 
 machine_name() {
   local cpu
@@ -94,12 +104,17 @@ case "$cmd" in
   test)
     build
     parity_venv
-    ctest --test-dir "$build_dir" --output-on-failure -j "${AERL_JOBS:-$(nproc)}" -LE slow "$@"
+    ctest --test-dir "$build_dir" --output-on-failure -j "${AERL_JOBS:-$(nproc)}" -LE 'slow|torch' "$@"
     ;;
   parity)
     build
     parity_venv
     ctest --test-dir "$build_dir" --output-on-failure -L parity "$@"
+    ;;
+  torch)
+    build
+    torch_venv
+    ctest --test-dir "$build_dir" --output-on-failure -L torch "$@"
     ;;
   learning)
     build
@@ -114,6 +129,12 @@ case "$cmd" in
       echo "== $name (JSON: ${out#"$root"/}/$name.json)"
       "$b" --benchmark_out="$out/$name.json" --benchmark_out_format=json "$@"
     done
+    ;;
+  peers)
+    build
+    torch_venv
+    "$build_dir/torch-venv/bin/python" "$root/bench/peers/td3_peers.py" --bench-nn "$build_dir/bench/bench_nn" \
+      --machine "$(machine_name)" --out "$root/bench/results/$(machine_name)/peers.json" "$@"
     ;;
   build) build ;;
   -h|--help|help) usage ;;

@@ -1,6 +1,8 @@
-# GoogleTest programs, one per module, mirroring the source tree; the parity tests in parity/.
+# GoogleTest programs, one per module, mirroring the source tree; the parity tests in parity/, the
+# learners against PyTorch in torch/.
 include(GoogleTest)
 add_subdirectory(parity)
+add_subdirectory(torch)
 
 # aerl_add_test(NAME SOURCES ... LIBS ... LABELS ...): a test program whose tests ctest
 # discovers at run time, with the README's labels (unit, cli, learning, slow); the default test

@@ -1,0 +1,190 @@
+// learner_update_dump: builds a TD3 or DDPG learner from a seed and a configuration, makes random
+// minibatches and applies ActorCritic::update(const TransitionBatch&) to them one after another,
+// writing every network's parameters before the first update and after each one, with the batches,
+// as one JSON document. tests/torch/test_learner_updates.py repeats the same updates in PyTorch.
+//   0: success; 2: bad usage or bad input (one line on stderr); 1: an internal error.
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "algos/ddpg.h"
+#include "algos/td3.h"
+#include "core/mlp.h"
+#include "core/replay_buffer.h"
+#include "core/rng.h"
+
+namespace {
+
+using nlohmann::ordered_json;
+
+/// What the command line asks for.
+struct Options {
+  std::string algo;
+  std::uint64_t seed = 0;
+  int obs_dim = 17;
+  int act_dim = 6;
+  int updates = 2;
+  double reward_std = 1.0;
+  double terminal_fraction = 0.1;
+  std::vector<std::string> overrides;
+  std::string out;
+};
+
+/// The learner and its resolved configuration as JSON.
+struct Learner {
+  std::unique_ptr<aerl::ActorCritic> learner;
+  ordered_json config;
+};
+
+ordered_json config_json(aerl::ConfigFields fields) {
+  ordered_json j = ordered_json::object();
+  for (const aerl::ConfigField& f : fields) j[f.name] = f.get();
+  return j;
+}
+
+template <class Config, class Algo>
+Learner make(const Options& o) {
+  Config config;
+  aerl::ConfigFields fields = config.fields();
+  for (const std::string& assignment : o.overrides) aerl::apply_override(fields, assignment);
+  config.validate();
+  Learner l{std::make_unique<Algo>(o.obs_dim, o.act_dim, config, aerl::Rng(o.seed)), config_json(config.fields())};
+  return l;
+}
+
+Learner make_learner(const Options& o) {
+  if (o.algo == "td3") return make<aerl::Td3Config, aerl::Td3>(o);
+  if (o.algo == "ddpg") return make<aerl::DdpgConfig, aerl::Ddpg>(o);
+  throw std::invalid_argument("unknown --algo '" + o.algo + "'; expected td3 or ddpg");
+}
+
+ordered_json spec_json(const aerl::MlpSpec& spec) {
+  return {{"sizes", spec.sizes},
+          {"hidden", aerl::to_string(spec.hidden)},
+          {"output", aerl::to_string(spec.output)},
+          {"layer_norm", spec.layer_norm}};
+}
+
+ordered_json floats(std::span<const float> values) { return ordered_json(std::vector<float>(values.begin(), values.end())); }
+
+// Every network's parameter buffer, in core/mlp.h's layout.
+ordered_json parameters_json(const aerl::ActorCritic& l) {
+  ordered_json critics = ordered_json::array(), targets = ordered_json::array();
+  for (int i = 0; i < l.critic_count(); ++i) {
+    critics.push_back(floats(l.critic(i).parameters()));
+    targets.push_back(floats(l.target_critic(i).parameters()));
+  }
+  return {{"actor", floats(l.actor().parameters())},
+          {"target_actor", floats(l.target_actor().parameters())},
+          {"critics", critics},
+          {"target_critics", targets}};
+}
+
+// The columns of `m` (one sample each) as a list of rows.
+ordered_json samples_json(const aerl::Matrix& m) {
+  ordered_json rows = ordered_json::array();
+  for (Eigen::Index c = 0; c < m.cols(); ++c) rows.push_back(floats({m.col(c).data(), static_cast<std::size_t>(m.rows())}));
+  return rows;
+}
+
+// A minibatch of `n` transitions: observations and actions uniform in [-1, 1], rewards
+// N(0, reward_std²), a `terminal_fraction` share of them terminated.
+aerl::TransitionBatch random_batch(int n, const Options& o, aerl::Rng& rng) {
+  aerl::TransitionBatch b{aerl::Matrix(o.obs_dim, n), aerl::Matrix(o.act_dim, n), aerl::Matrix(o.obs_dim, n),
+                          Eigen::RowVectorXf(n), Eigen::RowVectorXf(n)};
+  for (aerl::Matrix* m : {&b.obs, &b.action, &b.next_obs}) {
+    for (float& v : m->reshaped()) v = static_cast<float>(rng.uniform(-1, 1));
+  }
+  for (int i = 0; i < n; ++i) {
+    b.reward[i] = static_cast<float>(o.reward_std * rng.normal());
+    b.not_done[i] = rng.uniform() < o.terminal_fraction ? 0.0f : 1.0f;
+  }
+  return b;
+}
+
+ordered_json batch_json(const aerl::TransitionBatch& b) {
+  return {{"obs", samples_json(b.obs)},
+          {"action", samples_json(b.action)},
+          {"next_obs", samples_json(b.next_obs)},
+          {"reward", floats({b.reward.data(), static_cast<std::size_t>(b.reward.size())})},
+          {"not_done", floats({b.not_done.data(), static_cast<std::size_t>(b.not_done.size())})}};
+}
+
+void run(const Options& o) {
+  Learner l = make_learner(o);
+  aerl::ActorCritic& learner = *l.learner;
+  ordered_json doc{{"algo", o.algo},
+                   {"seed", o.seed},
+                   {"obs_dim", o.obs_dim},
+                   {"act_dim", o.act_dim},
+                   {"config", l.config},
+                   {"actor_spec", spec_json(learner.actor().spec())},
+                   {"critic_spec", spec_json(learner.critic(0).spec())},
+                   {"initial", parameters_json(learner)},
+                   {"updates", ordered_json::array()}};
+  // The batches come from their own stream of the seed, apart from the learner's.
+  aerl::Rng batch_rng(o.seed, 1);
+  const int n = learner.base_config().batch_size;
+  for (int k = 0; k < o.updates; ++k) {
+    const aerl::TransitionBatch batch = random_batch(n, o, batch_rng);
+    learner.update(batch);
+    doc["updates"].push_back({{"batch", batch_json(batch)}, {"after", parameters_json(learner)}});
+  }
+  std::ofstream out(o.out);
+  if (!out) throw std::runtime_error("cannot write '" + o.out + "'");
+  out << doc.dump() << '\n';
+  if (!out.flush()) throw std::runtime_error("error writing '" + o.out + "'");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"learner_update_dump: one TD3 or DDPG learner from a seed and a configuration, updated on\n"
+               "random minibatches; writes the parameters before and after each update and the batches\n"
+               "(JSON) for the numerical check against PyTorch.",
+               "learner_update_dump"};
+  app.failure_message(CLI::FailureMessage::simple);
+  Options o;
+  app.add_option("--algo", o.algo, "Learner: td3 or ddpg")->required();
+  app.add_option("--seed", o.seed, "Seed of the networks' initialisation and of the batches")->capture_default_str();
+  app.add_option("--obs-dim", o.obs_dim, "Observation width")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--act-dim", o.act_dim, "Action width")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--updates", o.updates, "Updates to apply, each on a fresh batch")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--reward-std", o.reward_std, "Standard deviation of the batches' rewards")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--terminal-fraction", o.terminal_fraction, "Share of the transitions marked terminated")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--set", o.overrides, "Config override key=value (the learner's preset keys), repeatable");
+  app.add_option("--out", o.out, "JSON file to write")->required();
+  try {
+    app.parse(argc, argv);
+    run(o);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "learner_update_dump: " << e.what() << " (see --help)\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "learner_update_dump: " << e.what() << '\n';
+    return 2;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "learner_update_dump: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "learner_update_dump: internal error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

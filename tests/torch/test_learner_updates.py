@@ -1,0 +1,381 @@
+"""TD3 and DDPG against PyTorch, numerically: `learner_update_dump` builds our learner from a seed
+and a configuration and applies ActorCritic::update(batch) to random minibatches; the same
+updates are made here with torch.nn (Linear, LayerNorm, ReLU/Tanh/ELU), F.mse_loss,
+torch.optim.Adam with its defaults and clip_grad_norm_, from the same initial parameters and
+batches, and every network's parameters after each update are compared.
+
+Tolerance: float32 rounding, measured rather than guessed. Both sides compute in float32 and may
+differ by rounding only (the order of the sums in the matrix products, fused multiply-adds,
+libm's tanh and exp). The updates are made once more in float64 from the same start: that is the
+exact result up to float32's own error. Per parameter tensor and update, PyTorch's float32
+gradient differs from the float64 one by at most e; ours may differ by 4·e (another BLAS, other
+summation orders). Adam maps a gradient error onto a parameter error that depends on the
+gradient: tiny for a gradient well away from 0 (its step is ≈ ±lr whatever the rounding), up to
+a whole step for a gradient within rounding of 0 (whose sign float32 cannot decide). So each
+parameter's bound is the largest change of its float64 Adam path when each step's gradient moves
+within ±4·e (a grid of offsets), plus 8 roundings (2⁻²⁴ relative) of the parameter and of its
+move; a target network gets τ times its network's bound per Polyak update. Both PyTorch's
+float32 run and ours must stay within it against float64 (PyTorch's run validates the bound),
+and for all but 5% of each trained network's parameters the bound must be below 1% of the
+parameter's move, so the check stays sharp: a wrong clip, γ, τ, delay or order of steps moves
+parameters by far more (each was tried and caught).
+
+One real difference was found, on our side: core/adam.cc computes the bias corrections 1 − β^t as
+1.0f − float(β^t), rounding β^t before the subtraction cancels it, where PyTorch computes them in
+double; at t = 2, 1 − β2² is 0.00199896097 instead of 0.00199897428, so our second step is 3.4e-6
+(relative) shorter, about 1e-9 on a parameter: 60 times float32's rounding of the step. The
+error is at most about 1.5e-5/t (2.5e-8 at t = 100); it is allowed for explicitly
+(adam_bias_correction_error), and a strict xfail test states it without that allowance; computing
+the two corrections in double in core/adam.cc removes it (checked: that test then passes).
+
+TD3's target smoothing noise is drawn from our generator, which PyTorch cannot reproduce: the TD3
+check runs with policy_noise = 0, so a' = clip(π'(s'), −1, 1) on both sides (the noise and its
+clip are the only part of the update left unchecked).
+"""
+
+import itertools
+import json
+import os
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+UNIT_ROUNDOFF = 2.0 ** -24
+ROUNDINGS = 8               # roundings of a parameter itself allowed
+GRADIENT_ERROR_FACTOR = 4   # ours' gradient error relative to PyTorch float32's, at most
+LOOSE = 1e-2                # a bound above this share of its parameter's move is loose
+ACTIVATIONS = {"relu": nn.ReLU, "tanh": nn.Tanh, "elu": nn.ELU}
+
+
+def dump_binary() -> Path:
+    """The learner_update_dump program under test (ctest passes it in AERL_LEARNER_UPDATE_DUMP)."""
+    path = os.environ.get("AERL_LEARNER_UPDATE_DUMP")
+    if not path or not Path(path).is_file():
+        pytest.fail("AERL_LEARNER_UPDATE_DUMP does not name the built learner_update_dump program; run "
+                    "these tests through `./run.sh torch` or ctest")
+    return Path(path)
+
+
+def run_dump(tmp_path: Path, *args: str) -> dict:
+    """Runs learner_update_dump with `args` and returns its JSON document."""
+    out = tmp_path / "updates.json"
+    subprocess.run([str(dump_binary()), *args, "--out", str(out)], check=True, capture_output=True, text=True)
+    return json.loads(out.read_text())
+
+
+def build_mlp(spec: dict, flat, dtype: torch.dtype) -> nn.Sequential:
+    """A torch.nn network of our MlpSpec `spec` holding the parameters `flat` in core/mlp.h's layout
+    (per layer W out×in column-major, b, then a hidden layer's layer-norm gain and shift)."""
+    flat = np.asarray(flat, dtype=np.float32)
+    sizes, modules, offset = spec["sizes"], [], 0
+
+    def take(count):
+        nonlocal offset
+        chunk = torch.from_numpy(flat[offset:offset + count].copy()).to(dtype)
+        offset += count
+        return chunk
+
+    for layer, (n_in, n_out) in enumerate(zip(sizes[:-1], sizes[1:])):
+        linear = nn.Linear(n_in, n_out, dtype=dtype)
+        with torch.no_grad():
+            # Column-major out×in is row-major in×out.
+            linear.weight.copy_(take(n_in * n_out).reshape(n_in, n_out).T)
+            linear.bias.copy_(take(n_out))
+        modules.append(linear)
+        if layer + 2 < len(sizes):
+            if spec["layer_norm"]:
+                norm = nn.LayerNorm(n_out, dtype=dtype)
+                with torch.no_grad():
+                    norm.weight.copy_(take(n_out))
+                    norm.bias.copy_(take(n_out))
+                modules.append(norm)
+            modules.append(ACTIVATIONS[spec["hidden"]]())
+        elif spec["output"] == "tanh":
+            modules.append(nn.Tanh())
+    assert offset == flat.size, f"{flat.size} parameters for a network of {offset}"
+    return nn.Sequential(*modules)
+
+
+def flatten(net: nn.Sequential, grads: bool = False) -> np.ndarray:
+    """The parameters (or, with `grads`, their gradients) of a network made by build_mlp, back in
+    core/mlp.h's layout, as float64."""
+    parts = []
+    for module in net:
+        if isinstance(module, (nn.Linear, nn.LayerNorm)):
+            w, b = (module.weight.grad, module.bias.grad) if grads else (module.weight, module.bias)
+            parts += [w.detach().T.reshape(-1) if isinstance(module, nn.Linear) else w.detach(), b.detach()]
+    return torch.cat(parts).double().numpy()
+
+
+def tensor_index(net: nn.Sequential) -> np.ndarray:
+    """For each entry of the layout of flatten(net), the index of the parameter tensor it is in."""
+    sizes = [p.numel() for p in net.parameters()]
+    return np.repeat(np.arange(len(sizes)), sizes)
+
+
+class ReferenceLearner:
+    """DDPG or TD3 in PyTorch as algos/actor_critic.cc, algos/td3.cc and algos/ddpg.cc define the
+    update, on the initial parameters of a dump:
+
+    - y = r + γ·not_done·min_i Q'_i(s', a') with a' = π'(s') (TD3: clipped to [−1, 1] after the
+      smoothing noise, which is 0 here); computed once, before any critic moves;
+    - each critic: one Adam step on mean((Q_i(s, a) − y)²), its own optimiser, the gradient's
+      global L2 norm clipped to critic_max_grad_norm when that is > 0 (DDPG: 10);
+    - then (DDPG every update, TD3 when the update count is a multiple of policy_delay) one Adam
+      step of the actor on −mean Q_0(s, π(s)) through the critic just updated, and every target
+      network ← τ·network + (1 − τ)·target.
+
+    Every optimiser step's gradient (after clipping) is kept in `gradients`, keyed as the dump's
+    networks ("actor", 0) and ("critics", i), with the update it belongs to.
+    """
+
+    def __init__(self, doc: dict, dtype: torch.dtype):
+        self.algo, self.config, self.dtype = doc["algo"], doc["config"], dtype
+        initial, actor_spec, critic_spec = doc["initial"], doc["actor_spec"], doc["critic_spec"]
+        self.actor = build_mlp(actor_spec, initial["actor"], dtype)
+        self.target_actor = build_mlp(actor_spec, initial["target_actor"], dtype)
+        self.critics = [build_mlp(critic_spec, p, dtype) for p in initial["critics"]]
+        self.target_critics = [build_mlp(critic_spec, p, dtype) for p in initial["target_critics"]]
+        # Adam with PyTorch's own defaults (β 0.9, 0.999, ε 1e-8): ours claims to be that Adam.
+        self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=self.config["actor_lr"])
+        self.critic_opts = [torch.optim.Adam(c.parameters(), lr=self.config["critic_lr"]) for c in self.critics]
+        self.updates = 0
+        self.gradients = {("actor", 0): []} | {("critics", i): [] for i in range(len(self.critics))}
+        self.critic_grad_norms = []  # per update, per critic: the gradient's norm before clipping
+        self.soft_updates = []       # the updates that moved the targets
+
+    def tensor(self, rows) -> torch.Tensor:
+        """A float32 batch field as a tensor of this learner's dtype (one sample per row)."""
+        return torch.tensor(np.asarray(rows, dtype=np.float32)).to(self.dtype)
+
+    def update(self, batch: dict) -> None:
+        """One update on `batch` (the dump's format: lists of samples)."""
+        self.updates += 1
+        s, a, s2 = (self.tensor(batch[k]) for k in ("obs", "action", "next_obs"))
+        r, not_done = self.tensor(batch["reward"])[:, None], self.tensor(batch["not_done"])[:, None]
+        with torch.no_grad():
+            next_action = self.target_actor(s2)
+            if self.algo == "td3":
+                next_action = next_action.clamp(-1.0, 1.0)
+            next_input = torch.cat([s2, next_action], dim=1)
+            q_next = torch.stack([t(next_input) for t in self.target_critics]).min(dim=0).values
+            y = r + self.config["gamma"] * not_done * q_next
+        norms = []
+        for i, (critic, opt) in enumerate(zip(self.critics, self.critic_opts)):
+            opt.zero_grad()
+            F.mse_loss(critic(torch.cat([s, a], dim=1)), y).backward()
+            max_norm = self.config["critic_max_grad_norm"]
+            total = torch.nn.utils.clip_grad_norm_(critic.parameters(), max_norm if max_norm > 0 else float("inf"))
+            norms.append(float(total))
+            self.gradients[("critics", i)].append((self.updates, flatten(critic, grads=True)))
+            opt.step()
+        self.critic_grad_norms.append(norms)
+        if self.algo == "ddpg" or self.updates % self.config["policy_delay"] == 0:
+            self.actor_opt.zero_grad()
+            (-self.critics[0](torch.cat([s, self.actor(s)], dim=1)).mean()).backward()
+            self.gradients[("actor", 0)].append((self.updates, flatten(self.actor, grads=True)))
+            self.actor_opt.step()
+            tau = self.config["tau"]
+            with torch.no_grad():
+                for target, net in [(self.target_actor, self.actor), *zip(self.target_critics, self.critics)]:
+                    for tp, p in zip(target.parameters(), net.parameters()):
+                        tp.copy_(tau * p + (1.0 - tau) * tp)
+            self.soft_updates.append(self.updates)
+
+    def parameters(self) -> dict:
+        """Every network's parameters, keyed as `gradients` and ("target_actor", 0), ("target_critics", i)."""
+        out = {("actor", 0): flatten(self.actor), ("target_actor", 0): flatten(self.target_actor)}
+        for i, (c, t) in enumerate(zip(self.critics, self.target_critics)):
+            out[("critics", i)], out[("target_critics", i)] = flatten(c), flatten(t)
+        return out
+
+
+def dump_parameters(params: dict) -> dict:
+    """A dump's parameter object keyed as ReferenceLearner.parameters(), as float64 arrays."""
+    out = {}
+    for name, value in params.items():
+        for i, p in enumerate([value] if name in ("actor", "target_actor") else value):
+            out[(name, i)] = np.asarray(p, dtype=np.float64)
+    return out
+
+
+def adam_steps(p0: np.ndarray, grads: list, lr: float) -> list:
+    """The steps Adam (PyTorch's defaults, in float64) takes from p0 on the gradients `grads`."""
+    beta1, beta2, eps = 0.9, 0.999, 1e-8
+    m, v, steps = np.zeros_like(p0), np.zeros_like(p0), []
+    for t, g in enumerate(grads, start=1):
+        m = beta1 * m + (1 - beta1) * g
+        v = beta2 * v + (1 - beta2) * g * g
+        steps.append(lr / (1 - beta1 ** t) * m / (np.sqrt(v) / np.sqrt(1 - beta2 ** t) + eps))
+    return steps
+
+
+def adam_sensitivity(p0: np.ndarray, grads: list, errors: list, lr: float) -> np.ndarray:
+    """How far, per parameter, the Adam path from p0 moves when each step's gradient is off by up
+    to `errors` (per parameter): the largest change over a grid of offsets in [−error, +error]."""
+    exact = sum(adam_steps(p0, grads, lr))
+    worst = np.zeros_like(p0)
+    for offsets in itertools.product(np.linspace(-1.0, 1.0, 5), repeat=len(grads)):
+        moved = sum(adam_steps(p0, [g + o * e for g, o, e in zip(grads, offsets, errors)], lr))
+        worst = np.maximum(worst, np.abs(moved - exact))
+    return worst
+
+
+def adam_bias_correction_error(t: int) -> float:
+    """The relative error of step t of core/adam.cc's Adam that comes from its bias corrections:
+    it computes 1 − β^t as 1.0f − float(β^t), rounding β^t to float32 before the subtraction
+    cancels most of it, where PyTorch computes them in double. (Its β are float32, 0.999f for
+    0.999, but they enter v and 1 − β2^t alike and cancel in v/(1 − β2^t).) At t = 2, 1 − β2² is
+    0.00199896097 for 0.00199897428 (−6.7e-6), so the step is 3.4e-6 short; t = 3: 3.0e-6 long;
+    t = 10: 1.6e-7; t = 100: 2.5e-8. The step is lr/(1 − β1^t)·m/(√v/√(1 − β2^t) + ε)."""
+    f32 = np.float32
+    b1, b2 = float(f32(0.9)), float(f32(0.999))
+    c1, c2 = float(f32(1) - f32(b1 ** t)), float(f32(1) - f32(b2 ** t))
+    return abs((1 - b1 ** t) / c1 * np.sqrt(c2 / (1 - b2 ** t)) - 1)
+
+
+def check_updates(doc: dict, bias_correction_allowance: bool = True):
+    """Repeats the dump's updates in PyTorch, in float32 and in float64, and asserts every
+    network's parameters after each update within the module's tolerance, PyTorch's float32 run
+    (which validates the bound) and ours; with `bias_correction_allowance`, ours may also differ
+    by adam_bias_correction_error(t) of each step t. Returns, per update and network "name[i]",
+    (max |ours − torch64|, the share of its parameters whose bound exceeds LOOSE of their move,
+    max |ours − initial|), and the float32 reference."""
+    ref32, ref64 = ReferenceLearner(doc, torch.float32), ReferenceLearner(doc, torch.float64)
+    lrs = {"actor": doc["config"]["actor_lr"], "critics": doc["config"]["critic_lr"]}
+    tau = doc["config"]["tau"]
+    initial = dump_parameters(doc["initial"])
+    nets = {("actor", 0): ref64.actor} | {("critics", i): c for i, c in enumerate(ref64.critics)}
+    target_of = {("target_actor", 0): ("actor", 0)} | {
+        ("target_critics", i): ("critics", i) for i in range(len(ref64.critics))}
+    # Per network: the bound from gradient rounding, and ours' extra allowance.
+    bound = {key: np.zeros_like(p) for key, p in initial.items()}
+    extra = {key: np.zeros_like(p) for key, p in initial.items()}
+    measured = []
+    for k, step in enumerate(doc["updates"], start=1):
+        ref32.update(step["batch"])
+        ref64.update(step["batch"])
+        ours, p32, p64 = dump_parameters(step["after"]), ref32.parameters(), ref64.parameters()
+        for key, net in nets.items():
+            if not ref64.gradients[key]:
+                continue
+            index = tensor_index(net)
+            grads, errors = [], []
+            for (_, g32), (_, g64) in zip(ref32.gradients[key], ref64.gradients[key]):
+                tensor_error = np.array([np.max(np.abs(g32 - g64)[index == t]) for t in range(index.max() + 1)])
+                grads.append(g64)
+                errors.append(GRADIENT_ERROR_FACTOR * tensor_error[index])
+            bound[key] = adam_sensitivity(initial[key], grads, errors, lrs[key[0]])
+            if bias_correction_allowance:
+                steps = adam_steps(initial[key], grads, lrs[key[0]])
+                extra[key] = sum(adam_bias_correction_error(t) * np.abs(s) for t, s in enumerate(steps, start=1))
+        if k in ref64.soft_updates:
+            for key, source in target_of.items():
+                bound[key] = tau * bound[source] + (1 - tau) * bound[key]
+                extra[key] = tau * extra[source] + (1 - tau) * extra[key]
+        row = {}
+        for key in ours:
+            rounding = ROUNDINGS * UNIT_ROUNDOFF * (np.abs(p64[key]) + np.abs(p64[key] - initial[key]))
+            label = f"update {k}, {key[0]}[{key[1]}]"
+            for who, value, allowed in (("PyTorch float32", p32[key], rounding + bound[key]),
+                                        ("ours", ours[key], rounding + bound[key] + extra[key])):
+                diff = np.abs(value - p64[key])
+                worst = int(np.argmax(diff - allowed))
+                assert np.all(diff <= allowed), (
+                    f"{label}, {who}: parameter {worst} is {value[worst]!r}, exact (float64) {p64[key][worst]!r}; "
+                    f"|Δ| {diff[worst]:.3g} > bound {allowed[worst]:.3g}; {int(np.sum(diff > allowed))} of "
+                    f"{diff.size} outside (ours {ours[key][worst]!r}, PyTorch float32 {p32[key][worst]!r})")
+            moved = np.abs(p64[key] - initial[key])
+            row[f"{key[0]}[{key[1]}]"] = (float(np.max(np.abs(ours[key] - p64[key]))),
+                                          float(np.mean(rounding + bound[key] + extra[key] > LOOSE * moved)),
+                                          float(np.max(np.abs(ours[key] - initial[key]))))
+        measured.append(row)
+    return measured, ref32
+
+
+def assert_moved(measured: list, network: str, update: int, at_least: float) -> None:
+    """Asserts that ours' `network` moved by at least `at_least` by update `update` (1-based), so
+    that the comparison could see a wrong step."""
+    moved = measured[update - 1][network][2]
+    assert moved >= at_least, f"{network} moved only {moved:.3g} by update {update}"
+
+
+def assert_tight(measured: list, networks: tuple) -> None:
+    """Asserts that for all but 5% of each trained network's parameters the bound is below 1% of
+    their move: the bound is wide only where float32 cannot decide the step (a gradient within
+    rounding of 0, whose Adam step has an undetermined sign)."""
+    for row in measured:
+        for net in networks:
+            assert row[net][1] < 0.05, f"{net}: {row[net][1]:.1%} of the bounds are loose"
+
+
+@pytest.fixture(scope="module")
+def td3_doc(tmp_path_factory) -> dict:
+    """Two TD3 updates with its reference settings (256-256, Adam 3e-4, γ 0.99, τ 0.005, delay 2,
+    batch 256) and policy_noise = 0."""
+    doc = run_dump(tmp_path_factory.mktemp("td3"), "--algo", "td3", "--seed", "3", "--updates", "2",
+                   "--set", "policy_noise=0")
+    assert doc["config"]["policy_noise"] == 0 and doc["config"]["policy_delay"] == 2
+    return doc
+
+
+@pytest.fixture(scope="module")
+def ddpg_doc(tmp_path_factory) -> dict:
+    """Two DDPG updates as ERL runs it (128-128 tanh actor and 400-300 ELU critic with layer norm,
+    critic gradient clipped at norm 10, τ 0.001, batch 128), on rewards of std 100, which make the
+    critic's gradient norm exceed 10 so that the clip is what is compared."""
+    doc = run_dump(tmp_path_factory.mktemp("ddpg"), "--algo", "ddpg", "--seed", "4", "--updates", "2",
+                   "--reward-std", "100")
+    assert doc["config"]["critic_max_grad_norm"] == 10 and doc["critic_spec"]["layer_norm"]
+    assert doc["critic_spec"]["hidden"] == "elu" and doc["actor_spec"]["hidden"] == "tanh"
+    return doc
+
+
+def test_td3_two_updates_match_pytorch(td3_doc):
+    """TD3: the first update moves only the critics, the second the critics, then the actor and
+    every target; all match PyTorch's."""
+    measured, _ = check_updates(td3_doc)
+    lr, tau = td3_doc["config"]["critic_lr"], td3_doc["config"]["tau"]
+    assert_tight(measured, ("critics[0]", "critics[1]"))
+    assert_tight(measured[1:], ("actor[0]",))
+    for c in ("critics[0]", "critics[1]"):
+        assert_moved(measured, c, 1, 0.5 * lr)
+    for net in ("actor[0]", "target_actor[0]", "target_critics[0]", "target_critics[1]"):
+        assert measured[0][net][2] == 0, f"{net} moved in the first update (policy_delay 2)"
+        assert_moved(measured, net, 2, 0.5 * tau * lr if net.startswith("target") else 0.5 * lr)
+
+
+def test_ddpg_two_updates_match_pytorch(ddpg_doc):
+    """DDPG: every update moves the critic (clipped), the actor and the targets; all match
+    PyTorch's."""
+    config = ddpg_doc["config"]
+    measured, ref = check_updates(ddpg_doc)
+    assert all(n[0] > config["critic_max_grad_norm"] for n in ref.critic_grad_norms), ref.critic_grad_norms
+    assert_tight(measured, ("critics[0]", "actor[0]"))
+    for net, lr in (("critics[0]", config["critic_lr"]), ("actor[0]", config["actor_lr"])):
+        assert_moved(measured, net, 1, 0.5 * lr)
+    for net in ("target_actor[0]", "target_critics[0]"):
+        assert_moved(measured, net, 1, 0.5 * config["tau"] * config["actor_lr"])
+
+
+@pytest.mark.xfail(strict=True, reason="core/adam.cc rounds β^t to float32 before computing 1 − β^t "
+                   "(at t = 2: 1 − β2² = 0.00199896097, not 0.00199897428), so its second step is "
+                   "3.4e-6 shorter than PyTorch's; compute the bias corrections in double there, then "
+                   "drop this marker and adam_bias_correction_error")
+@pytest.mark.parametrize("doc_name", ["td3_doc", "ddpg_doc"])
+def test_adam_steps_match_pytorch_without_allowance(doc_name, request):
+    """Both checks without the allowance for core/adam.cc's float32 bias corrections."""
+    check_updates(request.getfixturevalue(doc_name), bias_correction_allowance=False)
+
+
+def test_dump_refuses_bad_input(tmp_path):
+    """An unknown learner or config key is refused with exit code 2 and one line naming it."""
+    for args, word in ((["--algo", "sac"], "sac"), (["--algo", "td3", "--set", "policy_nois=0"], "policy_nois")):
+        r = subprocess.run([str(dump_binary()), *args, "--out", str(tmp_path / "x.json")],
+                           capture_output=True, text=True)
+        assert r.returncode == 2 and word in r.stderr and r.stderr.count("\n") == 1, (r.returncode, r.stderr)
