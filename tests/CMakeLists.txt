@@ -1,8 +1,9 @@
 # GoogleTest programs, one per module, mirroring the source tree; the parity tests in parity/, the
-# report page in a browser in browser/.
+# report page in a browser in browser/, the learners against PyTorch in torch/.
 include(GoogleTest)
 add_subdirectory(browser)
 add_subdirectory(parity)
+add_subdirectory(torch)
 
 # aerl_add_test(NAME SOURCES ... LIBS ... LABELS ...): a test program whose tests ctest
 # discovers at run time, with the README's labels (unit, cli, learning, slow); the default test
