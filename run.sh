@@ -115,7 +115,10 @@ case "$cmd" in
     build
     install_missing "${test_packages[@]}"
     parity_venv
-    ctest --test-dir "$build_dir" --output-on-failure -j "${AERL_JOBS:-$(nproc)}" -LE 'slow|torch' "$@"
+    # Tests run side by side, each with one thread per core: OpenMP threads that wait by sleeping
+    # rather than spinning leave the cores to the other tests (results do not depend on it).
+    OMP_WAIT_POLICY=passive ctest --test-dir "$build_dir" --output-on-failure -j "${AERL_JOBS:-$(nproc)}" \
+      -LE 'slow|torch' "$@"
     ;;
   parity)
     build

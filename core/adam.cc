@@ -44,10 +44,12 @@ float Adam::step(std::span<float> params, std::span<float> grads) {
   const float norm = clip_grad_norm(grads, config_.max_grad_norm);
   ++t_;
   const float b1 = config_.beta1, b2 = config_.beta2;
-  const float correction1 = 1.0f - static_cast<float>(std::pow(b1, t_));
-  const float correction2 = 1.0f - static_cast<float>(std::pow(b2, t_));
-  const float step_size = config_.learning_rate / correction1;
-  const float root_correction2 = std::sqrt(correction2);
+  // The bias corrections in double, as PyTorch computes them: 1 − β^t in float would round β^t
+  // before the subtraction cancels most of it (at t = 2, 1 − β2² would be 6.7e-6 off).
+  const double correction1 = 1.0 - std::pow(static_cast<double>(b1), static_cast<double>(t_));
+  const double correction2 = 1.0 - std::pow(static_cast<double>(b2), static_cast<double>(t_));
+  const auto step_size = static_cast<float>(config_.learning_rate / correction1);
+  const auto root_correction2 = static_cast<float>(std::sqrt(correction2));
   // Array expressions so that Eigen runs the update on SIMD packets.
   Eigen::Map<Eigen::ArrayXf> p(params.data(), static_cast<Eigen::Index>(params.size()));
   const Eigen::Map<const Eigen::ArrayXf> g(grads.data(), p.size());

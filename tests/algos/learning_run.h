@@ -1,6 +1,6 @@
 #pragma once
 /// @file The training run of the learning regressions: exactly what `aerl train` runs, with a
-/// fixed seed and the shipped presets, scored by its final evaluation.
+/// fixed seed and the shipped presets, scored by its final (or best) evaluation.
 
 #include <unistd.h>
 
@@ -16,8 +16,9 @@
 namespace aerl::learning {
 
 /// Trains `algo` on `env_id` for `steps` with the shipped preset, then each `key=value` of
-/// `overrides`, and `seed`, and returns the mean return of the final 5-episode evaluation.
-inline double train(const std::string& algo, const std::string& env_id, long steps,
+/// `overrides`, and `seed`, and returns its result (the mean return of the final 5-episode
+/// evaluation, and of the best).
+inline TrainResult run(const std::string& algo, const std::string& env_id, long steps,
                     const std::vector<std::string>& overrides = {}, std::uint64_t seed = 0) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("aerl_learning_" + std::to_string(::getpid()) +
@@ -29,10 +30,16 @@ inline double train(const std::string& algo, const std::string& env_id, long ste
        .force = true},
       stop);
   fs::remove_all(dir);
-  std::printf("%s on %s, seed %llu: final evaluation %.1f ± %.1f after %ld steps (%.1f s)\n",
-              algo.c_str(), env_id.c_str(), static_cast<unsigned long long>(seed), s.result.final_eval_mean, s.result.final_eval_std, s.result.steps,
-              s.result.wall_s);
-  return s.result.final_eval_mean;
+  std::printf("%s on %s, seed %llu: final evaluation %.1f ± %.1f, best %.1f, after %ld steps (%.1f s)\n",
+              algo.c_str(), env_id.c_str(), static_cast<unsigned long long>(seed), s.result.final_eval_mean,
+              s.result.final_eval_std, s.result.best_eval_mean, s.result.steps, s.result.wall_s);
+  return s.result;
+}
+
+/// The mean return of run()'s final evaluation.
+inline double train(const std::string& algo, const std::string& env_id, long steps,
+                    const std::vector<std::string>& overrides = {}, std::uint64_t seed = 0) {
+  return run(algo, env_id, steps, overrides, seed).final_eval_mean;
 }
 
 }  // namespace aerl::learning

@@ -20,13 +20,10 @@ and for all but 5% of each trained network's parameters the bound must be below 
 parameter's move, so the check stays sharp: a wrong clip, γ, τ, delay or order of steps moves
 parameters by far more (each was tried and caught).
 
-One real difference was found, on our side: core/adam.cc computes the bias corrections 1 − β^t as
-1.0f − float(β^t), rounding β^t before the subtraction cancels it, where PyTorch computes them in
-double; at t = 2, 1 − β2² is 0.00199896097 instead of 0.00199897428, so our second step is 3.4e-6
-(relative) shorter, about 1e-9 on a parameter: 60 times float32's rounding of the step. The
-error is at most about 1.5e-5/t (2.5e-8 at t = 100); it is allowed for explicitly
-(adam_bias_correction_error), and a strict xfail test states it without that allowance; computing
-the two corrections in double in core/adam.cc removes it (checked: that test then passes).
+One real difference was found, on our side, and fixed: core/adam.cc computed the bias corrections
+1 − β^t as 1.0f − float(β^t), rounding β^t before the subtraction cancels it, where PyTorch computes
+them in double; at t = 2, 1 − β2² was 0.00199896097 instead of 0.00199897428, so the second step was
+3.4e-6 (relative) short, 60 times float32's rounding of the step. It computes them in double now.
 
 TD3's target smoothing noise is drawn from our generator, which PyTorch cannot reproduce: the TD3
 check runs with policy_noise = 0, so a' = clip(π'(s'), −1, 1) on both sides (the noise and its
@@ -226,24 +223,10 @@ def adam_sensitivity(p0: np.ndarray, grads: list, errors: list, lr: float) -> np
     return worst
 
 
-def adam_bias_correction_error(t: int) -> float:
-    """The relative error of step t of core/adam.cc's Adam that comes from its bias corrections:
-    it computes 1 − β^t as 1.0f − float(β^t), rounding β^t to float32 before the subtraction
-    cancels most of it, where PyTorch computes them in double. (Its β are float32, 0.999f for
-    0.999, but they enter v and 1 − β2^t alike and cancel in v/(1 − β2^t).) At t = 2, 1 − β2² is
-    0.00199896097 for 0.00199897428 (−6.7e-6), so the step is 3.4e-6 short; t = 3: 3.0e-6 long;
-    t = 10: 1.6e-7; t = 100: 2.5e-8. The step is lr/(1 − β1^t)·m/(√v/√(1 − β2^t) + ε)."""
-    f32 = np.float32
-    b1, b2 = float(f32(0.9)), float(f32(0.999))
-    c1, c2 = float(f32(1) - f32(b1 ** t)), float(f32(1) - f32(b2 ** t))
-    return abs((1 - b1 ** t) / c1 * np.sqrt(c2 / (1 - b2 ** t)) - 1)
-
-
-def check_updates(doc: dict, bias_correction_allowance: bool = True):
+def check_updates(doc: dict):
     """Repeats the dump's updates in PyTorch, in float32 and in float64, and asserts every
     network's parameters after each update within the module's tolerance, PyTorch's float32 run
-    (which validates the bound) and ours; with `bias_correction_allowance`, ours may also differ
-    by adam_bias_correction_error(t) of each step t. Returns, per update and network "name[i]",
+    (which validates the bound) and ours. Returns, per update and network "name[i]",
     (max |ours − torch64|, the share of its parameters whose bound exceeds LOOSE of their move,
     max |ours − initial|), and the float32 reference."""
     ref32, ref64 = ReferenceLearner(doc, torch.float32), ReferenceLearner(doc, torch.float64)
@@ -253,9 +236,8 @@ def check_updates(doc: dict, bias_correction_allowance: bool = True):
     nets = {("actor", 0): ref64.actor} | {("critics", i): c for i, c in enumerate(ref64.critics)}
     target_of = {("target_actor", 0): ("actor", 0)} | {
         ("target_critics", i): ("critics", i) for i in range(len(ref64.critics))}
-    # Per network: the bound from gradient rounding, and ours' extra allowance.
+    # Per network: the bound from gradient rounding.
     bound = {key: np.zeros_like(p) for key, p in initial.items()}
-    extra = {key: np.zeros_like(p) for key, p in initial.items()}
     measured = []
     for k, step in enumerate(doc["updates"], start=1):
         ref32.update(step["batch"])
@@ -271,19 +253,15 @@ def check_updates(doc: dict, bias_correction_allowance: bool = True):
                 grads.append(g64)
                 errors.append(GRADIENT_ERROR_FACTOR * tensor_error[index])
             bound[key] = adam_sensitivity(initial[key], grads, errors, lrs[key[0]])
-            if bias_correction_allowance:
-                steps = adam_steps(initial[key], grads, lrs[key[0]])
-                extra[key] = sum(adam_bias_correction_error(t) * np.abs(s) for t, s in enumerate(steps, start=1))
         if k in ref64.soft_updates:
             for key, source in target_of.items():
                 bound[key] = tau * bound[source] + (1 - tau) * bound[key]
-                extra[key] = tau * extra[source] + (1 - tau) * extra[key]
         row = {}
         for key in ours:
             rounding = ROUNDINGS * UNIT_ROUNDOFF * (np.abs(p64[key]) + np.abs(p64[key] - initial[key]))
             label = f"update {k}, {key[0]}[{key[1]}]"
             for who, value, allowed in (("PyTorch float32", p32[key], rounding + bound[key]),
-                                        ("ours", ours[key], rounding + bound[key] + extra[key])):
+                                        ("ours", ours[key], rounding + bound[key])):
                 diff = np.abs(value - p64[key])
                 worst = int(np.argmax(diff - allowed))
                 assert np.all(diff <= allowed), (
@@ -292,7 +270,7 @@ def check_updates(doc: dict, bias_correction_allowance: bool = True):
                     f"{diff.size} outside (ours {ours[key][worst]!r}, PyTorch float32 {p32[key][worst]!r})")
             moved = np.abs(p64[key] - initial[key])
             row[f"{key[0]}[{key[1]}]"] = (float(np.max(np.abs(ours[key] - p64[key]))),
-                                          float(np.mean(rounding + bound[key] + extra[key] > LOOSE * moved)),
+                                          float(np.mean(rounding + bound[key] > LOOSE * moved)),
                                           float(np.max(np.abs(ours[key] - initial[key]))))
         measured.append(row)
     return measured, ref32
@@ -361,16 +339,6 @@ def test_ddpg_two_updates_match_pytorch(ddpg_doc):
         assert_moved(measured, net, 1, 0.5 * lr)
     for net in ("target_actor[0]", "target_critics[0]"):
         assert_moved(measured, net, 1, 0.5 * config["tau"] * config["actor_lr"])
-
-
-@pytest.mark.xfail(strict=True, reason="core/adam.cc rounds β^t to float32 before computing 1 − β^t "
-                   "(at t = 2: 1 − β2² = 0.00199896097, not 0.00199897428), so its second step is "
-                   "3.4e-6 shorter than PyTorch's; compute the bias corrections in double there, then "
-                   "drop this marker and adam_bias_correction_error")
-@pytest.mark.parametrize("doc_name", ["td3_doc", "ddpg_doc"])
-def test_adam_steps_match_pytorch_without_allowance(doc_name, request):
-    """Both checks without the allowance for core/adam.cc's float32 bias corrections."""
-    check_updates(request.getfixturevalue(doc_name), bias_correction_allowance=False)
 
 
 def test_dump_refuses_bad_input(tmp_path):
