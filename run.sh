@@ -3,9 +3,11 @@
 # configures and builds incrementally, then runs what was asked.
 #
 #   ./run.sh main        the main job: `aerl envs`, then AERL(TD3) vs ERL vs TD3 on Pendulum-v1 (a few minutes)
-#   ./run.sh test        build, make the parity venv, run the test suite (every label but `slow`)
+#   ./run.sh test        build, make the parity venv, run the test suite (every label but `slow`,
+#                        `install` and `torch`)
 #   ./run.sh parity      only the parity tests against the reference implementations (label `parity`)
 #   ./run.sh learning    only the learning regressions (label `learning`, the `slow` ones too)
+#   ./run.sh package     `pip install .` into a new venv and the installed package checked (label `install`)
 #   ./run.sh bench       build and run the benchmarks; JSON under bench/results/<machine>/
 #   ./run.sh build       configure and build only
 # Environment: AERL_BUILD_DIR (default build/), AERL_SANITIZE=1 (ASan+UBSan build in build-asan/),
@@ -14,7 +16,8 @@ set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 packages=(build-essential cmake ninja-build libeigen3-dev libbullet-dev libbox2d-dev
-          libtinyxml2-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libbenchmark-dev libgtest-dev)
+          libtinyxml2-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libbenchmark-dev libgtest-dev
+          python3-dev python3-venv pybind11-dev)
 
 usage() {
   awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "${BASH_SOURCE[0]}"
@@ -46,6 +49,9 @@ build() {
     flags+=(-DCMAKE_BUILD_TYPE=Release -DAERL_SANITIZE=OFF)
   fi
   [ "${AERL_NATIVE:-0}" = 1 ] && flags+=(-DAERL_NATIVE=ON) || flags+=(-DAERL_NATIVE=OFF)
+  # The Python package is built for the interpreter the venvs are made from (python3 on PATH).
+  local python
+  python=$(python3 -c 'import sys; print(sys.executable)' 2>/dev/null) && flags+=(-DPython_EXECUTABLE="$python")
   if [ ! -f "$build_dir/CMakeCache.txt" ]; then
     cmake -S "$root" -B "$build_dir" -G Ninja "${flags[@]}" >/dev/null
   else
@@ -94,12 +100,17 @@ case "$cmd" in
   test)
     build
     parity_venv
-    ctest --test-dir "$build_dir" --output-on-failure -j "${AERL_JOBS:-$(nproc)}" -LE slow "$@"
+    ctest --test-dir "$build_dir" --output-on-failure -j "${AERL_JOBS:-$(nproc)}" -LE 'slow|install|torch' "$@"
     ;;
   parity)
     build
     parity_venv
     ctest --test-dir "$build_dir" --output-on-failure -L parity "$@"
+    ;;
+  package)
+    build
+    parity_venv
+    ctest --test-dir "$build_dir" --output-on-failure -L install "$@"
     ;;
   learning)
     build

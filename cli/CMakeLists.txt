@@ -1,3 +1,11 @@
+# The policies a command line or the Python package names (zero, random, heuristic, a checkpoint).
+add_library(aerl_policy_factory policy_factory.cc)
+target_link_libraries(aerl_policy_factory PUBLIC aerl_envs)
+
+if(AERL_PYTHON_ONLY)
+  return()
+endif()
+
 # The `aerl` program: one thin file per command around the run library.
 add_executable(aerl
   aerl_main.cc
@@ -5,7 +13,6 @@ add_executable(aerl
   describe_command.cc
   envs_command.cc
   action_replay.cc
-  policy_factory.cc
   report_command.cc
   rollout_command.cc
   spec_json.cc
@@ -14,4 +21,4 @@ add_executable(aerl
   train_command.cc
   train_summary.cc
 )
-target_link_libraries(aerl PRIVATE aerl_run CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(aerl PRIVATE aerl_run aerl_policy_factory CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -3,11 +3,15 @@
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(box2d 2.4 REQUIRED)
 find_package(tinyxml2 REQUIRED)
-find_package(CLI11 2.1 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
-find_package(benchmark REQUIRED)
-find_package(GTest REQUIRED)
+# The program, benchmarks and tests; a build of the Python package alone (AERL_PYTHON_ONLY, as
+# `pip install .` configures it) needs none of them.
+if(NOT AERL_PYTHON_ONLY)
+  find_package(CLI11 2.1 REQUIRED)
+  find_package(benchmark REQUIRED)
+  find_package(GTest REQUIRED)
+endif()
 
 # Bullet in double precision (Debian's bullet-float64 build), because PyBullet is built in double:
 # the published PyBullet scores the locomotion tasks compare with were obtained in double.
@@ -19,3 +23,32 @@ target_compile_definitions(aerl_bullet INTERFACE BT_USE_DOUBLE_PRECISION)
 # BULLET_LIBRARIES but does not ship it.
 target_link_libraries(aerl_bullet INTERFACE BulletDynamics-float64 BulletCollision-float64 LinearMath-float64)
 add_library(aerl::bullet ALIAS aerl_bullet)
+
+# The Python package (python/): built when its binding library, pybind11, is found (Debian's
+# pybind11-dev, or PyPI's pybind11 in the isolated build `pip install .` makes), for the
+# interpreter Python_EXECUTABLE names (run.sh passes the one on PATH). Its vector env steps in
+# OpenMP threads (libgomp). The module links the suite's static libraries, so they are compiled as
+# position-independent code, without semantic interposition: calls between the suite's own
+# functions stay direct and inlinable, as in a non-PIC build (with interposition allowed,
+# bench_envs' HalfCheetah ran about 5% slower).
+# Not in a sanitizer build: an instrumented module cannot load into an uninstrumented interpreter.
+if(NOT AERL_SANITIZE)
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+endif()
+if(Python_FOUND)
+  find_package(pybind11 2.10 CONFIG QUIET)
+endif()
+if(AERL_SANITIZE)
+  message(STATUS "Python package: not built (sanitizer build)")
+elseif(pybind11_FOUND)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+  message(STATUS "Python package: pybind11 ${pybind11_VERSION} for Python ${Python_VERSION}")
+elseif(AERL_PYTHON_ONLY)
+  message(FATAL_ERROR "AERL_PYTHON_ONLY needs pybind11 (Debian: pybind11-dev; PyPI: pybind11)")
+elseif(NOT Python_FOUND)
+  message(STATUS "Python package: not built (no Python interpreter with headers; Debian: python3-dev)")
+else()
+  message(STATUS "Python package: not built (pybind11 not found; Debian: pybind11-dev)")
+endif()

@@ -9,6 +9,7 @@ set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
 
 option(AERL_NATIVE "Tune for this machine's CPU (-march=native); results then differ across machines" OFF)
 option(AERL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AERL_PYTHON_ONLY "Build only the libraries and the Python package (no program, benchmarks or tests)" OFF)
 
 # Designated initializers leave defaulted fields out on purpose.
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)

@@ -6,9 +6,14 @@
 
 namespace aerl {
 
-/// The data directory: $AERL_DATA_DIR when it is set and not empty, else the source tree's
-/// data/ this build was configured from.
+/// The data directory: $AERL_DATA_DIR when it is set and not empty, else the directory given to
+/// set_default_data_dir() (an installed package's own data), else the source tree's data/ this
+/// build was configured from.
 std::filesystem::path data_dir();
+
+/// Makes `dir` the data directory used when $AERL_DATA_DIR is not set (the Python package calls it
+/// with the data it ships). Not thread-safe: call it before any other thread reads data_dir().
+void set_default_data_dir(std::filesystem::path dir);
 
 /// `relative` (e.g. "models/hopper.xml", "presets") under data_dir().
 std::filesystem::path data_path(std::string_view relative);

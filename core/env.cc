@@ -34,7 +34,7 @@ void Env::reset(std::uint64_t seed, std::span<float> observation) {
   running_ = true;
 }
 
-StepResult Env::step(std::span<const float> action, std::span<float> observation) {
+void Env::check_action(std::span<const float> action) const {
   const Box& box = spec_->action_space;
   if (action.size() != box.size()) {
     throw std::invalid_argument(spec_->id + ": action has " + std::to_string(action.size()) +
@@ -48,6 +48,10 @@ StepResult Env::step(std::span<const float> action, std::span<float> observation
                                   box.describe());
     }
   }
+}
+
+StepResult Env::step(std::span<const float> action, std::span<float> observation) {
+  check_action(action);
   check_observation_buffer(observation);
   if (!running_) {
     throw std::logic_error(spec_->id + ": step() called with no running episode; call reset() first");

@@ -66,6 +66,10 @@ class Env {
   /// action, and std::logic_error when no episode is running (before reset, after its end).
   StepResult step(std::span<const float> action, std::span<float> observation);
 
+  /// The check step() makes of an action: throws std::invalid_argument naming the expected size
+  /// and box when `action` has the wrong size or a NaN or infinite element.
+  void check_action(std::span<const float> action) const;
+
   /// Steps taken in the current episode.
   [[nodiscard]] int elapsed_steps() const { return elapsed_steps_; }
   /// The random values drawn since the last reset — by the reset, and by the steps of an env whose

@@ -1,6 +1,11 @@
 # GoogleTest programs, one per module, mirroring the source tree; the parity tests in parity/.
 include(GoogleTest)
+# The interpreter of the venv `./run.sh` makes from tests/parity/requirements.txt (parity and python tests).
+set(AERL_PARITY_PYTHON "${PROJECT_BINARY_DIR}/parity-venv/bin/python")
 add_subdirectory(parity)
+if(TARGET _aerl)
+  add_subdirectory(python)
+endif()
 
 # aerl_add_test(NAME SOURCES ... LIBS ... LABELS ...): a test program whose tests ctest
 # discovers at run time, with the README's labels (unit, cli, learning, slow); the default test
@@ -24,11 +29,13 @@ function(aerl_add_test name)
 endfunction()
 
 aerl_add_test(core_test
-  SOURCES core/adam_test.cc core/adaptive_mutation_test.cc core/checkpoint_test.cc
+  SOURCES core/adam_test.cc core/adaptive_mutation_test.cc core/checkpoint_test.cc core/data_dir_test.cc
           core/early_termination_test.cc core/env_test.cc core/mlp_policy_test.cc core/policy_test.cc
           core/population_test.cc core/replay_buffer_test.cc core/rng_test.cc core/rollout_test.cc
           core/run_log_test.cc core/spaces_test.cc
   LIBS aerl_core LABELS unit)
+# The test reads the build's default data directory.
+target_compile_definitions(core_test PRIVATE AERL_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 # Apart, because it replaces the global operator new to count allocations.
 aerl_add_test(mlp_test SOURCES core/mlp_test.cc LIBS aerl_core LABELS unit)
 aerl_add_test(envs_test

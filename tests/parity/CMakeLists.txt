@@ -1,6 +1,5 @@
 # Parity against the reference implementations (label `parity`): one ctest per test_*.py, run by
 # pytest in the virtual environment `./run.sh parity` (and `./run.sh test`) creates in the build tree.
-set(AERL_PARITY_PYTHON "${PROJECT_BINARY_DIR}/parity-venv/bin/python")
 file(GLOB parity_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.py")
 foreach(test ${parity_tests})
   get_filename_component(name "${test}" NAME_WE)

@@ -1,0 +1,23 @@
+"""The seed of each episode: the one reset was given, else the previous episode's + 1."""
+
+import numpy as np
+
+
+def check_seed(seed) -> int:
+    """`seed` as an int in [0, 2**64); TypeError or ValueError otherwise."""
+    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)):
+        raise TypeError(f"seed must be an int or None, got {type(seed).__name__}")
+    if not 0 <= int(seed) < 2**64:
+        raise ValueError(f"seed must be in [0, 2**64), got {seed}")
+    return int(seed)
+
+
+def next_seed(seed, previous, rng: np.random.Generator) -> int:
+    """The seed of the episode a reset with `seed` (an int or None) starts, as
+    `aerl rollout --seed N --episodes K` runs them: `seed` when given, else the `previous`
+    episode's + 1, else (no episode yet) a seed drawn from `rng`."""
+    if seed is not None:
+        return check_seed(seed)
+    if previous is None:
+        return int(rng.integers(0, 2**63))
+    return (previous + 1) % 2**64
