@@ -4,11 +4,13 @@
 #
 #   ./run.sh main        the main job: `aerl envs`, then AERL(TD3) vs ERL vs TD3 on Pendulum-v1 (a few
 #                        minutes) into runs/main/, and their report (runs/main/report/index.html)
-#   ./run.sh test        build, make the parity venv, run the test suite (every label but `slow` and `torch`)
+#   ./run.sh test        build, make the parity venv, run the test suite (every label but `slow`,
+#                        `install` and `torch`)
 #   ./run.sh parity      only the parity tests against the reference implementations (label `parity`)
 #   ./run.sh browser     only the report page in headless Chromium (label `browser`)
 #   ./run.sh torch       make the PyTorch venv, run the learners' check against PyTorch (label `torch`)
 #   ./run.sh learning    only the learning regressions (label `learning`, the `slow` ones too)
+#   ./run.sh package     `pip install .` into a new venv and the installed package checked (label `install`)
 #   ./run.sh bench       build and run the benchmarks, then this build beside a -march=native one
 #                        and HalfCheetah beside MuJoCo; JSON under bench/results/<machine>/
 #   ./run.sh peers       TD3 updates/s of ours beside PyTorch's and Stable-Baselines3's (bench/peers/);
@@ -22,7 +24,7 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 packages=(build-essential cmake ninja-build libeigen3-dev libbullet-dev libbox2d-dev
           libtinyxml2-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libbenchmark-dev libgtest-dev
-          libopenblas-openmp-dev python3-matplotlib)
+          libopenblas-openmp-dev python3-matplotlib python3-dev python3-venv pybind11-dev)
 # What only the tests need besides: the browser of the `browser` label.
 test_packages=(chromium)
 
@@ -57,6 +59,9 @@ build() {
   fi
   [ "${AERL_NATIVE:-0}" = 1 ] && flags+=(-DAERL_NATIVE=ON) || flags+=(-DAERL_NATIVE=OFF)
   [ "${AERL_BLAS:-1}" = 0 ] && flags+=(-DAERL_BLAS=OFF) || flags+=(-DAERL_BLAS=ON)
+  # The Python package is built for the interpreter the venvs are made from (python3 on PATH).
+  local python
+  python=$(python3 -c 'import sys; print(sys.executable)' 2>/dev/null) && flags+=(-DPython_EXECUTABLE="$python")
   if [ ! -f "$build_dir/CMakeCache.txt" ]; then
     cmake -S "$root" -B "$build_dir" -G Ninja "${flags[@]}" >/dev/null
   else
@@ -118,7 +123,7 @@ case "$cmd" in
     # Tests run side by side, each with one thread per core: OpenMP threads that wait by sleeping
     # rather than spinning leave the cores to the other tests (results do not depend on it).
     OMP_WAIT_POLICY=passive ctest --test-dir "$build_dir" --output-on-failure -j "${AERL_JOBS:-$(nproc)}" \
-      -LE 'slow|torch' "$@"
+      -LE 'slow|install|torch' "$@"
     ;;
   parity)
     build
@@ -134,6 +139,11 @@ case "$cmd" in
     build
     torch_venv
     ctest --test-dir "$build_dir" --output-on-failure -L torch "$@"
+    ;;
+  package)
+    build
+    parity_venv
+    ctest --test-dir "$build_dir" --output-on-failure -L install "$@"
     ;;
   learning)
     build
