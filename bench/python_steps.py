@@ -54,7 +54,12 @@ def reference_env(env_id):
         env = reference_module().HalfCheetahBulletEnv()
         env.reset()
         return env.reset, lambda a: env.step(a)[2]
-    env = gymnasium.make(env_id)
+    return gymnasium_api(gymnasium.make(env_id))
+
+
+def gymnasium_api(env):
+    """(reset, step) of an env with Gymnasium's API, reset once with seed 0; step returns whether
+    the episode ended."""
     env.reset(seed=0)
 
     def step(a):
@@ -65,13 +70,7 @@ def reference_env(env_id):
 
 def ours_single(env_id):
     """(reset, step) of aerl.make(env_id)."""
-    env = aerl.make(env_id)
-    env.reset(seed=0)
-
-    def step(a):
-        _, _, terminated, truncated, _ = env.step(a)
-        return terminated or truncated
-    return (lambda: env.reset()), step
+    return gymnasium_api(aerl.make(env_id))
 
 
 def timed_vector(env_id, num_envs, num_threads, actions, seconds):

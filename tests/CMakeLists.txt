@@ -1,8 +1,18 @@
 # GoogleTest programs, one per module, mirroring the source tree; the parity tests in parity/, the
 # report page in a browser in browser/, the learners against PyTorch in torch/.
 include(GoogleTest)
-# The interpreter of the venv `./run.sh` makes from tests/parity/requirements.txt (parity and python tests).
+# The interpreters of the venvs `./run.sh` makes: from tests/parity/requirements.txt (parity and
+# python tests) and from tests/torch/requirements.txt (torch tests).
 set(AERL_PARITY_PYTHON "${PROJECT_BINARY_DIR}/parity-venv/bin/python")
+set(AERL_TORCH_PYTHON "${PROJECT_BINARY_DIR}/torch-venv/bin/python")
+
+# aerl_add_pytest(NAME FILE PYTHON LABEL TIMEOUT ENVIRONMENT): one pytest file as one ctest test,
+# run by `PYTHON` in the calling directory with `ENVIRONMENT` (a ;-list of VAR=value).
+function(aerl_add_pytest name file python label timeout environment)
+  add_test(NAME "${name}" COMMAND "${python}" -m pytest -q -p no:cacheprovider "${file}"
+           WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
+  set_tests_properties("${name}" PROPERTIES LABELS ${label} TIMEOUT ${timeout} ENVIRONMENT "${environment}")
+endfunction()
 add_subdirectory(browser)
 add_subdirectory(parity)
 if(TARGET _aerl)

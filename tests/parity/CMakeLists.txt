@@ -3,9 +3,6 @@
 file(GLOB parity_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.py")
 foreach(test ${parity_tests})
   get_filename_component(name "${test}" NAME_WE)
-  add_test(NAME "parity.${name}"
-           COMMAND "${AERL_PARITY_PYTHON}" -m pytest -q -p no:cacheprovider "${test}"
-           WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
-  set_tests_properties("parity.${name}" PROPERTIES LABELS parity TIMEOUT 900
-                       ENVIRONMENT "AERL_BINARY=$<TARGET_FILE:aerl>;AERL_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+  aerl_add_pytest("parity.${name}" "${test}" "${AERL_PARITY_PYTHON}" parity 900
+                  "AERL_BINARY=$<TARGET_FILE:aerl>;AERL_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 endforeach()

@@ -3,7 +3,6 @@
 # `torch` (test_sb3.py: Stable-Baselines3 in the venv `./run.sh torch` makes), `install`
 # (test_install.py: `pip install .` into a new venv; not in `./run.sh test`).
 set(AERL_PYTHON_TEST_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python;AERL_BINARY=$<TARGET_FILE:aerl>;AERL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-set(AERL_TORCH_PYTHON "${PROJECT_BINARY_DIR}/torch-venv/bin/python")
 
 file(GLOB python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.py")
 foreach(test ${python_tests})
@@ -18,9 +17,5 @@ foreach(test ${python_tests})
     set(label install)
     set(timeout 1800)
   endif()
-  add_test(NAME "python.${name}"
-           COMMAND "${python}" -m pytest -q -p no:cacheprovider "${test}"
-           WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
-  set_tests_properties("python.${name}" PROPERTIES LABELS ${label} TIMEOUT ${timeout}
-                       ENVIRONMENT "${AERL_PYTHON_TEST_ENV}")
+  aerl_add_pytest("python.${name}" "${test}" "${python}" ${label} ${timeout} "${AERL_PYTHON_TEST_ENV}")
 endforeach()
