@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <Eigen/Core>
+#include <atomic>
 #include <mutex>
 #include <stdexcept>
 
@@ -12,28 +13,37 @@
 
 namespace aerl {
 
-void set_threads(int n) {
-  if (n < 1) throw std::invalid_argument("threads is " + std::to_string(n) + ", expected ≥ 1");
+namespace {
+
+std::atomic<int> g_threads{0};  // 0: never set, all cores
+
+// One BLAS thread per product, whatever threads(): OpenBLAS's result for an element depends on
+// how a product is split, by its threads or by the caller, so only whole products run in
+// parallel. Its OpenMP build follows OpenMP's thread count outside parallel regions (and runs
+// alone inside them), so that count stays 1 and every region of ours names its threads.
+void pin_blas_to_one_thread() {
 #ifdef AERL_OPENBLAS
-  // One BLAS thread per product, whatever `n`: OpenBLAS's result for an element depends on how a
-  // product is split, by its threads or by the caller, so only whole products run in parallel.
-  // (OpenBLAS's OpenMP build sets OpenMP's thread count too: it goes first.)
   openblas_set_num_threads(1);
 #endif
-  omp_set_num_threads(n);
+  omp_set_num_threads(1);
 }
 
-int threads() { return omp_get_max_threads(); }
+}  // namespace
+
+void set_threads(int n) {
+  if (n < 1) throw std::invalid_argument("threads is " + std::to_string(n) + ", expected ≥ 1");
+  g_threads = n;
+  pin_blas_to_one_thread();
+}
+
+int threads() {
+  const int n = g_threads;
+  return n > 0 ? n : available_cores();
+}
 
 void use_one_blas_thread() {
-#ifdef AERL_OPENBLAS
   static std::once_flag once;
-  std::call_once(once, [] {
-    const int n = omp_get_max_threads();  // which openblas_set_num_threads() resets
-    openblas_set_num_threads(1);
-    omp_set_num_threads(n);
-  });
-#endif
+  std::call_once(once, pin_blas_to_one_thread);
 }
 
 int available_cores() { return omp_get_num_procs(); }

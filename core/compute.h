@@ -13,8 +13,10 @@ namespace aerl {
 void set_threads(int n);
 /// The threads every parallel part uses now.
 [[nodiscard]] int threads();
-/// Makes every BLAS product run on the calling thread alone (OpenBLAS starts with one thread per
-/// core; set_threads() does it too). Whatever builds networks calls it once.
+/// Makes every BLAS product called from this thread outside a parallel region run on one thread
+/// (OpenBLAS starts with one thread per core; set_threads() does it too): OpenMP's own thread
+/// count stays 1, and every parallel region of the suite names its threads from threads().
+/// Whatever builds networks calls it.
 void use_one_blas_thread();
 /// The cores this process may run on: the default thread count.
 [[nodiscard]] int available_cores();

@@ -142,6 +142,29 @@ TEST(MlpTest, ABatchIsItsChunksWhateverTheThreads) {
   set_threads(available_cores());
 }
 
+// One chunk of a wide network: its products run outside any parallel region, where a BLAS would
+// split them by its own threads; they must not depend on the thread count either.
+TEST(MlpTest, AWideOneChunkBatchIsTheSameWhateverTheThreads) {
+  Mlp net(MlpSpec{{17, 256, 256, 6}, Activation::relu, OutputActivation::tanh});
+  Rng rng(10);
+  net.init(rng);
+  const int batch = Mlp::kChunkColumns;
+  const Matrix x = random_matrix(17, batch, rng), dy = random_matrix(6, batch, rng);
+  auto pass = [&](std::vector<float>& grads) {
+    const Matrix y = net.forward(ConstMatrixMap(x.data(), 17, batch));
+    grads.assign(net.parameter_count(), 0.0f);
+    net.backward(ConstMatrixMap(dy.data(), 6, batch), grads);
+    return y;
+  };
+  std::vector<float> one, two;
+  set_threads(1);
+  const Matrix y1 = pass(one);
+  set_threads(2);
+  EXPECT_EQ(pass(two), y1);
+  EXPECT_EQ(two, one);
+  set_threads(available_cores());
+}
+
 TEST(MlpTest, ParameterLayoutAndCount) {
   Mlp plain(MlpSpec{{3, 4, 2}});
   EXPECT_EQ(plain.parameter_count(), 3u * 4 + 4 + 4 * 2 + 2);
