@@ -54,7 +54,8 @@ using MatrixMap = Eigen::Map<Matrix>;
 /// updates and checkpoints all act on that one span. Workspaces are kept between calls: after
 /// the first call at a batch size, forward() and backward() allocate nothing.
 ///
-/// A batch is processed in chunks of kChunkColumns samples, on up to threads() threads: each
+/// A batch is processed in chunks of kChunkColumns samples, on up to threads() threads when there
+/// are at least two chunks per thread: each
 /// chunk's columns go forward and back on their own, and the parameter gradient is the sum of the
 /// chunks' gradients in chunk order. The chunks depend on the batch size alone, so the results do
 /// not depend on the thread count.

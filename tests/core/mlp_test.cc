@@ -104,13 +104,14 @@ INSTANTIATE_TEST_SUITE_P(
                       GradCase{Activation::elu, OutputActivation::linear, true},
                       GradCase{Activation::leaky_relu, OutputActivation::linear, true}));
 
-// A batch of 150 is three chunks (64, 64, 22): its outputs are the chunks' own, its gradient the
-// chunks' gradients summed, and neither depends on the thread count, to the last bit.
+// A batch of 280 is five chunks (4 × 64, 24), enough for two threads: its outputs are the chunks'
+// own, its gradient the chunks' gradients summed, and neither depends on the thread count, to the
+// last bit.
 TEST(MlpTest, ABatchIsItsChunksWhateverTheThreads) {
   Mlp net(MlpSpec{{5, 70, 3}, Activation::elu, OutputActivation::tanh, true});
   Rng rng(9);
   net.init(rng);
-  const int batch = 150;
+  const int batch = 280;
   const Matrix x = random_matrix(5, batch, rng), dy = random_matrix(3, batch, rng);
   auto pass = [&](int c0, int n, std::vector<float>& grads, Matrix& dx) {
     const Matrix y = net.forward(ConstMatrixMap(x.data() + 5 * c0, 5, n));

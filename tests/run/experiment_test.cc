@@ -117,8 +117,8 @@ TEST(ExperimentTest, OneSeedOneRunAnotherSeedAnother) {
 TEST(ExperimentTest, TheThreadCountDoesNotChangeARun) {
   for (const std::string algo : {"td3", "aerl-td3", "erl"}) {
     SCOPED_TRACE(algo);
-    // A batch of three chunks (64 + 64 + 2 columns) for the learner's products.
-    std::vector<std::string> overrides{"batch_size=130"};
+    // A batch of five chunks (4 × 64 + 14 columns) for the learner's products: two per thread.
+    std::vector<std::string> overrides{"batch_size=270"};
     if (algo != "td3") overrides.push_back("population_size=4");
     if (algo == "aerl-td3") overrides.insert(overrides.end(), {"stagnation_k=0", "early_termination=true", "min_steps=20"});
     set_threads(1);
