@@ -27,7 +27,9 @@ def run_bench(build: Path, env: dict, repetitions: int) -> dict:
          "--benchmark_format=json"],
         env=env, check=True, capture_output=True, text=True).stdout
     doc = json.loads(out)
-    rates = {b["run_name"]: b["items_per_second"] for b in doc["benchmarks"] if b.get("aggregate_name") == "median"}
+    # The median of the repetitions (with one repetition, Google Benchmark reports the run alone).
+    rates = {b["run_name"]: b["items_per_second"] for b in doc["benchmarks"]
+             if b.get("run_type") != "aggregate" or b.get("aggregate_name") == "median"}
     return {"rates": rates, "context": doc["context"]}
 
 

@@ -125,6 +125,25 @@ def report(env_id: str, result: dict):
 
 
 def t975(df: int) -> float:
-    """Student's t quantile 0.975 for `df` degrees of freedom (Cornish–Fisher, < 1e-4 off for df ≥ 10)."""
-    z = 1.959963985
-    return z + (z**3 + z) / (4 * df) + (5 * z**5 + 16 * z**3 + 3 * z) / (96 * df**2)
+    """Student's t quantile 0.975 for `df` degrees of freedom (Cornish–Fisher, within 1e-3 for df ≥ 5)."""
+    z = 1.959963984540054
+    return (z + (z ** 3 + z) / (4 * df) + (5 * z ** 5 + 16 * z ** 3 + 3 * z) / (96 * df ** 2)
+            + (3 * z ** 7 + 19 * z ** 5 + 17 * z ** 3 - 15 * z) / (384 * df ** 3))
+
+
+def write_golden_file(data_dir, golden: dict) -> Path:
+    """Writes `golden` (a dict with "env") to DATA_DIR/golden/<env>.json, compact, and says so."""
+    path = Path(data_dir) / "golden" / f"{golden['env']}.json"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(golden, separators=(",", ":")) + "\n")
+    print(f"wrote {path} ({path.stat().st_size} bytes)")
+    return path
+
+
+def golden_main(argv: list, script: str, write_golden):
+    """The command line of a test file that also writes golden data: `SCRIPT --write-golden
+    [DATA_DIR]` (the source tree's data/ by default) calls write_golden(DATA_DIR)."""
+    if not argv[1:] or argv[1] != "--write-golden" or len(argv) > 3:
+        raise SystemExit(f"usage: {script} --write-golden [DATA_DIR]   (AERL_BINARY set; DATA_DIR: the "
+                         "source tree's data/ by default)")
+    write_golden(argv[2] if len(argv) == 3 else Path(__file__).resolve().parents[2] / "data")

@@ -9,11 +9,8 @@ checks without the virtual environment.
 """
 
 import importlib.util
-import json
 import math
-import os
 import sys
-import tempfile
 import time
 import types
 from pathlib import Path
@@ -22,7 +19,7 @@ import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from conftest import ReplayedDraws, max_abs_diff, rollout  # noqa: E402
+from conftest import ReplayedDraws, golden_main, max_abs_diff, report, rollout, t975, write_golden_file  # noqa: E402
 
 # Paired episodes per policy: every episode of Hopper and Walker2D ends within a few dozen steps;
 # HalfCheetah and Ant run 1000 steps at about 1000 reference steps/s, so fewer of them.
@@ -168,20 +165,13 @@ def obs_diff_upto(pair, steps):
     return max_abs_diff(pair["ours"].obs[1:n], pair["ref_obs"][1:n])
 
 
-def t_quantile_975(dof):
-    """Student's t 0.975 quantile (Cornish-Fisher expansion; within 1e-3 for dof >= 5)."""
-    z = 1.959963984540054
-    return (z + (z ** 3 + z) / (4 * dof) + (5 * z ** 5 + 16 * z ** 3 + 3 * z) / (96 * dof ** 2)
-            + (3 * z ** 7 + 19 * z ** 5 + 17 * z ** 3 - 15 * z) / (384 * dof ** 3))
-
-
 def return_figures(pairs):
     """Returns on both sides (mean ± population std) and the paired difference's mean with its
     95% confidence interval."""
     ours = np.array([p["ours"].rewards.sum() for p in pairs])
     ref = np.array([p["ref_rewards"].sum() for p in pairs])
     d = ours - ref
-    half = t_quantile_975(len(d) - 1) * d.std(ddof=1) / math.sqrt(len(d)) if len(d) > 1 else 0.0
+    half = t975(len(d) - 1) * d.std(ddof=1) / math.sqrt(len(d)) if len(d) > 1 else 0.0
     return {"episodes": len(pairs), "ours_mean": float(ours.mean()), "ours_std": float(ours.std()),
             "ref_mean": float(ref.mean()), "ref_std": float(ref.std()),
             "diff_mean": float(d.mean()), "diff_ci95": [float(d.mean() - half), float(d.mean() + half)],
@@ -192,18 +182,6 @@ def return_figures(pairs):
 def return_bound(ref_mean):
     """How far the paired-return CI may reach: ±5% of the reference's mean return, at least ±5."""
     return max(RETURN_REL * abs(ref_mean), RETURN_ABS)
-
-
-def write_report(env_id, figures):
-    """Merges `figures` under `env_id` into the JSON file AERL_PARITY_REPORT names, if any."""
-    path = os.environ.get("AERL_PARITY_REPORT")
-    if not path:
-        return
-    report = json.loads(Path(path).read_text()) if Path(path).is_file() else {}
-    report[env_id] = figures
-    with tempfile.NamedTemporaryFile("w", dir=Path(path).parent, delete=False) as f:
-        json.dump(report, f, indent=1)
-    os.replace(f.name, path)
 
 
 @pytest.mark.parametrize("env_id", list(CLASSES))
@@ -251,7 +229,7 @@ def test_parity(env_id):
             f"{env_id} {policy}: paired return difference 95% CI [{lo:.3f}, {hi:.3f}] over "
             f"{returns['episodes']} episodes leaves ±{bound:.3f}")
     figures["seconds"] = time.time() - started
-    write_report(env_id, figures)
+    report(env_id, figures)
 
 
 def shortest_float32(v):
@@ -286,14 +264,8 @@ def write_golden(data_dir):
         golden = {"env": env_id, "reference": "pybullet 3.2.7, pybullet_envs." + CLASSES[env_id],
                   "made_by": "tests/parity/test_bullet.py --write-golden",
                   "trajectories": trajectories}
-        path = Path(data_dir) / "golden" / f"{env_id}.json"
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(json.dumps(golden, separators=(",", ":")) + "\n")
-        print(f"wrote {path} ({path.stat().st_size} bytes)")
+        write_golden_file(data_dir, golden)
 
 
 if __name__ == "__main__":
-    if not sys.argv[1:] or sys.argv[1] != "--write-golden" or len(sys.argv) > 3:
-        sys.exit("usage: test_bullet.py --write-golden [DATA_DIR]   (AERL_BINARY set; DATA_DIR: the "
-                 "source tree's data/ by default)")
-    write_golden(sys.argv[2] if len(sys.argv) == 3 else Path(__file__).resolve().parents[2] / "data")
+    golden_main(sys.argv, "test_bullet.py", write_golden)

@@ -11,7 +11,6 @@ Run as ctest runs it (AERL_BINARY and AERL_DATA_DIR set). `python test_swimmer.p
 [DATA_DIR]` (AERL_BINARY set) writes data/golden/SwimmerBulletEnv-v0.json for bullet_test.
 """
 
-import json
 import re
 import sys
 import tempfile
@@ -22,9 +21,8 @@ import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from conftest import ReplayedDraws, rollout  # noqa: E402
-from test_bullet import (obs_diff_at, obs_diff_upto, return_figures, shortest_float32,  # noqa: E402
-                         write_report)
+from conftest import ReplayedDraws, golden_main, report, rollout, write_golden_file  # noqa: E402
+from test_bullet import obs_diff_at, obs_diff_upto, return_figures, shortest_float32  # noqa: E402
 
 ENV_ID = "SwimmerBulletEnv-v0"
 EPISODES = 100
@@ -166,7 +164,7 @@ def test_parity():
             f"{ENV_ID} {policy}: paired return difference 95% CI [{lo:.3f}, {hi:.3f}] over "
             f"{EPISODES} episodes leaves ±{bound:.3f}")
     figures["seconds"] = time.time() - started
-    write_report(ENV_ID, figures)
+    report(ENV_ID, figures)
 
 
 def write_golden(data_dir):
@@ -190,14 +188,8 @@ def write_golden(data_dir):
             "reward_sum_abs": MEASURED[policy]["reward_sum_100"], "measured_when_written": measured})
     golden = {"env": ENV_ID, "reference": "gymnasium 1.4.0 Swimmer-v5 on mujoco 4.1.0",
               "made_by": "tests/parity/test_swimmer.py --write-golden", "trajectories": trajectories}
-    path = Path(data_dir) / "golden" / f"{ENV_ID}.json"
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(golden, separators=(",", ":")) + "\n")
-    print(f"wrote {path} ({path.stat().st_size} bytes)")
+    write_golden_file(data_dir, golden)
 
 
 if __name__ == "__main__":
-    if not sys.argv[1:] or sys.argv[1] != "--write-golden" or len(sys.argv) > 3:
-        sys.exit("usage: test_swimmer.py --write-golden [DATA_DIR]   (AERL_BINARY set; DATA_DIR: the "
-                 "source tree's data/ by default)")
-    write_golden(sys.argv[2] if len(sys.argv) == 3 else Path(__file__).resolve().parents[2] / "data")
+    golden_main(sys.argv, "test_swimmer.py", write_golden)
