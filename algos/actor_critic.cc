@@ -151,4 +151,32 @@ void ActorCritic::soft_update_targets() {
   for (std::size_t i = 0; i < critics_.size(); ++i) soft_update(target_critics_[i], critics_[i], tau);
 }
 
+void ActorCritic::save(StateWriter& out) const {
+  out.section("learner");
+  rng_.save(out);
+  for (const Mlp* net : {&actor_, &target_actor_}) out.put(net->parameters());
+  for (std::size_t i = 0; i < critics_.size(); ++i) {
+    out.put(critics_[i].parameters());
+    out.put(target_critics_[i].parameters());
+  }
+  actor_opt_.save(out);
+  for (const Adam& opt : critic_opts_) opt.save(out);
+  out.put(updates_);
+  save_own(out);
+}
+
+void ActorCritic::load(StateReader& in) {
+  in.section("learner");
+  rng_.load(in);
+  for (Mlp* net : {&actor_, &target_actor_}) in.get(net->parameters());
+  for (std::size_t i = 0; i < critics_.size(); ++i) {
+    in.get(critics_[i].parameters());
+    in.get(target_critics_[i].parameters());
+  }
+  actor_opt_.load(in);
+  for (Adam& opt : critic_opts_) opt.load(in);
+  in.get(updates_);
+  load_own(in);
+}
+
 }  // namespace aerl

@@ -75,6 +75,11 @@ class ActorCritic {
   [[nodiscard]] long updates() const { return updates_; }
   /// The shared configuration (held by the learner's own config).
   [[nodiscard]] virtual const ActorCriticConfig& base_config() const = 0;
+  /// Writes everything the learner goes on from: networks, targets, optimisers, its generator,
+  /// the update count and its own noise state.
+  void save(StateWriter& out) const;
+  /// Reads what save() wrote for a learner of the same configuration.
+  void load(StateReader& in);
 
  protected:
   /// Builds actor and `critic_count` critics with their targets, initialised from `rng`.
@@ -93,6 +98,10 @@ class ActorCritic {
   void actor_step(const TransitionBatch& batch);
   /// Polyak-averages every target network towards its network.
   void soft_update_targets();
+  /// The learner's own state beyond the shared one (DDPG: its noise process), for save().
+  virtual void save_own(StateWriter& /*out*/) const {}
+  /// Reads what save_own() wrote.
+  virtual void load_own(StateReader& /*in*/) {}
   /// The learner's generator (minibatches, exploration and smoothing noise).
   [[nodiscard]] Rng& rng() { return rng_; }
 

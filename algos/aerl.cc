@@ -108,4 +108,20 @@ long AerlAlgorithm::run_iteration(long max_steps) {
   return steps;
 }
 
+void AerlAlgorithm::save_own(StateWriter& out) const {
+  out.section("aerl");
+  for (double v : {strength_.sigma, strength_.upper, strength_.lower, best_rl_}) out.put(v);
+  out.put(increase_);
+  out.put(stagnant_);
+  out.put(elites_);
+}
+
+void AerlAlgorithm::load_own(StateReader& in) {
+  in.section("aerl");
+  for (double* v : {&strength_.sigma, &strength_.upper, &strength_.lower, &best_rl_}) in.get(*v);
+  in.get(increase_);
+  in.get(stagnant_);
+  in.get(elites_);
+}
+
 }  // namespace aerl

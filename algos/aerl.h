@@ -69,6 +69,8 @@ class AerlAlgorithm final : public EvolutionaryAlgorithm {
   [[nodiscard]] const PopulationConfig& population_config() const override { return config_.population; }
   [[nodiscard]] std::optional<MutationStrength> strength() const override { return strength_; }
   long run_iteration(long max_steps) override;
+  void save_own(StateWriter& out) const override;
+  void load_own(StateReader& in) override;
 
   AerlConfig config_;
   MutationStrength strength_;

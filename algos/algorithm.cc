@@ -52,4 +52,14 @@ std::vector<double> GenerationRecord::values() const {
           increase ? (*increase ? 1.0 : 0.0) : std::numeric_limits<double>::quiet_NaN()};
 }
 
+void StepAccount::save(StateWriter& out) const {
+  out.section("step_account");
+  for (long v : {rl_steps, pop_steps, evals_stopped, steps_discarded, pop_steps_saved, generations}) out.put(v);
+}
+
+void StepAccount::load(StateReader& in) {
+  in.section("step_account");
+  for (long* v : {&rl_steps, &pop_steps, &evals_stopped, &steps_discarded, &pop_steps_saved, &generations}) in.get(*v);
+}
+
 }  // namespace aerl

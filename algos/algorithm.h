@@ -8,6 +8,8 @@
 
 #include "core/adaptive_mutation.h"
 #include "core/mlp.h"
+#include "core/replay_buffer.h"
+#include "core/state_io.h"
 
 namespace aerl {
 
@@ -26,6 +28,10 @@ struct StepAccount {
   static std::vector<std::string> columns();
   /// The fields' values, in the order of columns().
   [[nodiscard]] std::vector<double> values() const;
+  /// Writes the counts.
+  void save(StateWriter& out) const;
+  /// Reads what save() wrote.
+  void load(StateReader& in);
   /// Adds `other`'s counts to these (a sum over runs).
   StepAccount& operator+=(const StepAccount& other);
   /// The share of what the population's evaluations would have taken that early termination
@@ -73,6 +79,17 @@ class Algorithm {
   [[nodiscard]] virtual StepAccount step_account() const = 0;
   /// The generations recorded since the last call, oldest first (AERL's σ path; none otherwise).
   [[nodiscard]] virtual std::vector<GenerationRecord> take_generations() { return {}; }
+
+  /// Whether the algorithm's state may be saved now: every environment it steps is between
+  /// episodes (an episode depends on its seed alone, so no environment's state needs saving).
+  [[nodiscard]] virtual bool between_episodes() const { return true; }
+  /// Writes everything the algorithm goes on from but its replay buffer (see replay_buffer()):
+  /// learner, generators, population, counters. Requires between_episodes().
+  virtual void save(StateWriter& out) const = 0;
+  /// Reads what save() wrote, into an algorithm built from the same configuration.
+  virtual void load(StateReader& in) = 0;
+  /// The replay buffer, which snapshots write apart and incrementally.
+  [[nodiscard]] virtual ReplayBuffer& replay_buffer() = 0;
 
  protected:
   /// iterate()'s work, within `max_steps` (≥ 1).

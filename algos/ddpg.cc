@@ -44,4 +44,14 @@ void Ddpg::improve(const TransitionBatch& batch, Matrix& next_action) {
   soft_update_targets();
 }
 
+void Ddpg::save_own(StateWriter& out) const {
+  out.section("ou_noise");
+  out.put(ou_state_);
+}
+
+void Ddpg::load_own(StateReader& in) {
+  in.section("ou_noise");
+  in.get(std::span<float>(ou_state_));
+}
+
 }  // namespace aerl

@@ -54,6 +54,8 @@ class Ddpg final : public ActorCritic {
 
  private:
   void improve(const TransitionBatch& batch, Matrix& next_action) override;
+  void save_own(StateWriter& out) const override;
+  void load_own(StateReader& in) override;
 
   DdpgConfig config_;
   std::vector<float> ou_state_;

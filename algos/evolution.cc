@@ -199,4 +199,47 @@ std::vector<double> EvolutionaryAlgorithm::log_values() const {
   return values;
 }
 
+void EvolutionaryAlgorithm::save(StateWriter& out) const {
+  if (ahead_count_ != 0 || !new_generations_.empty()) {
+    throw std::logic_error("EvolutionaryAlgorithm::save inside a generation");
+  }
+  out.section("evolution");
+  learner_->save(out);
+  rng_.save(out);
+  out.put<std::uint64_t>(population_.size());
+  for (const Individual& x : population_) {
+    out.put(x.actor.parameters());
+    out.put(x.fitness);
+    out.put(x.evaluated);
+    out.put(x.stopped);
+    out.put(x.returns);
+  }
+  average_.save(out);
+  account_.save(out);
+  out.put(episodes_);
+  out.put(last_rl_fitness_);
+  out.put(last_rl_returns_);
+  save_own(out);
+}
+
+void EvolutionaryAlgorithm::load(StateReader& in) {
+  in.section("evolution");
+  learner_->load(in);
+  rng_.load(in);
+  if (in.get<std::uint64_t>() != population_.size()) throw std::runtime_error("snapshot population has another size");
+  for (Individual& x : population_) {
+    in.get(x.actor.parameters());
+    in.get(x.fitness);
+    in.get(x.evaluated);
+    in.get(x.stopped);
+    in.get(x.returns);
+  }
+  average_.load(in);
+  account_.load(in);
+  in.get(episodes_);
+  in.get(last_rl_fitness_);
+  in.get(last_rl_returns_);
+  load_own(in);
+}
+
 }  // namespace aerl

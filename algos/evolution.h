@@ -48,6 +48,9 @@ class EvolutionaryAlgorithm : public Algorithm {
   [[nodiscard]] std::vector<double> log_values() const override;
   [[nodiscard]] StepAccount step_account() const override { return account_; }
   [[nodiscard]] std::vector<GenerationRecord> take_generations() override;
+  void save(StateWriter& out) const override;
+  void load(StateReader& in) override;
+  [[nodiscard]] ReplayBuffer& replay_buffer() override { return replay_; }
 
   /// The population.
   [[nodiscard]] const std::vector<Individual>& population() const { return population_; }
@@ -71,6 +74,11 @@ class EvolutionaryAlgorithm : public Algorithm {
   [[nodiscard]] virtual std::optional<MutationStrength> strength() const { return std::nullopt; }
   /// The population, to select, mutate and re-rank.
   [[nodiscard]] std::vector<Individual>& individuals() { return population_; }
+  /// The algorithm's own state beyond the shared one (AERL: σ, u, l and the stagnation count),
+  /// for save().
+  virtual void save_own(StateWriter& /*out*/) const {}
+  /// Reads what save_own() wrote.
+  virtual void load_own(StateReader& /*in*/) {}
   /// The algorithm's generator (evaluation seeds, mutation and selection draws).
   [[nodiscard]] Rng& rng() { return rng_; }
 

@@ -1,5 +1,7 @@
 #include "algos/off_policy.h"
 
+#include <stdexcept>
+
 #include "core/mlp_policy.h"
 
 namespace aerl {
@@ -55,6 +57,24 @@ std::vector<std::string> OffPolicyAlgorithm::log_columns() const {
 
 std::vector<double> OffPolicyAlgorithm::log_values() const {
   return {static_cast<double>(learner_->updates()), last_return_, static_cast<double>(unstable_)};
+}
+
+void OffPolicyAlgorithm::save(StateWriter& out) const {
+  if (running_) throw std::logic_error("OffPolicyAlgorithm::save during an episode");
+  out.section("off_policy");
+  learner_->save(out);
+  rng_.save(out);
+  for (long v : {steps_, episodes_, unstable_}) out.put(v);
+  out.put(last_return_);
+}
+
+void OffPolicyAlgorithm::load(StateReader& in) {
+  in.section("off_policy");
+  learner_->load(in);
+  rng_.load(in);
+  for (long* v : {&steps_, &episodes_, &unstable_}) in.get(*v);
+  in.get(last_return_);
+  running_ = false;
 }
 
 }  // namespace aerl

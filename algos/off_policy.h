@@ -25,6 +25,10 @@ class OffPolicyAlgorithm final : public Algorithm {
   [[nodiscard]] std::vector<std::string> log_columns() const override;
   [[nodiscard]] std::vector<double> log_values() const override;
   [[nodiscard]] StepAccount step_account() const override { return {.rl_steps = steps_}; }
+  [[nodiscard]] bool between_episodes() const override { return !running_; }
+  void save(StateWriter& out) const override;
+  void load(StateReader& in) override;
+  [[nodiscard]] ReplayBuffer& replay_buffer() override { return buffer_; }
 
   /// The learner.
   [[nodiscard]] ActorCritic& learner() { return *learner_; }

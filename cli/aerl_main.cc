@@ -1,5 +1,6 @@
 // The `aerl` command-line program: parses the subcommand and turns errors into exit codes.
-//   0: success; 2: bad usage or bad input (one line on stderr); 1: an internal error.
+//   0: success; 2: bad usage or bad input (one line on stderr); 1: an internal error;
+//   3: a run interrupted by SIGINT or SIGTERM (it resumes from its snapshot).
 
 #include <exception>
 #include <iostream>
@@ -41,6 +42,8 @@ int main(int argc, char** argv) {
       }
     }
     app.parse(argc, argv);
+  } catch (const aerl::cli::Interrupted&) {
+    return aerl::cli::kExitInterrupted;
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     std::cerr << "aerl: " << e.what() << " (see aerl --help)\n";

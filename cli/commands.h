@@ -5,6 +5,14 @@
 
 namespace aerl::cli {
 
+/// Exit code of a command whose run was stopped by SIGINT or SIGTERM (it resumes from its
+/// snapshot), beside 0 (success), 1 (internal error) and 2 (bad usage or input).
+inline constexpr int kExitInterrupted = 3;
+
+/// Thrown by a command whose run was interrupted, once its files and summary are written:
+/// the program exits with kExitInterrupted.
+struct Interrupted {};
+
 /// `aerl envs`: the table of registered environments.
 void add_envs_command(CLI::App& app);
 

@@ -17,8 +17,22 @@ void print_summary(const TrainSummary& s) {
                 a.generations, a.rl_steps, a.pop_steps, a.evals_stopped, a.steps_discarded, a.pop_steps_saved,
                 100.0 * a.saved_fraction());
   }
-  std::printf("final evaluation %.2f ± %.2f, best %.2f; files in %s\n", r.final_eval_mean, r.final_eval_std,
-              r.best_eval_mean, s.dir.string().c_str());
+  if (r.evaluated) {
+    std::printf("%s evaluation %.2f ± %.2f, best %.2f; files in %s\n", r.interrupted ? "last" : "final",
+                r.final_eval_mean, r.final_eval_std, r.best_eval_mean, s.dir.string().c_str());
+  } else {
+    std::printf("no evaluation yet; files in %s\n", s.dir.string().c_str());
+  }
+  if (r.snapshots > 0) {
+    std::printf("%ld snapshots, %.3f s each on average; the last wrote %.1f MB (%.1f MB on disk)\n", r.snapshots,
+                r.snapshot_seconds / static_cast<double>(r.snapshots), r.last_snapshot.written_bytes / 1e6,
+                r.last_snapshot.total_bytes / 1e6);
+  }
+  if (r.interrupted) {
+    std::printf("interrupted; resume with: aerl train --resume %s\n", s.dir.string().c_str());
+  } else if (r.resumed_at >= 0) {
+    std::printf("resumed at step %ld\n", r.resumed_at);
+  }
 }
 
 }  // namespace aerl::cli

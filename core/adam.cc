@@ -60,4 +60,18 @@ float Adam::step(std::span<float> params, std::span<float> grads) {
   return norm;
 }
 
+void Adam::save(StateWriter& out) const {
+  out.section("adam");
+  out.put(std::span<const float>(m_));
+  out.put(std::span<const float>(v_));
+  out.put(t_);
+}
+
+void Adam::load(StateReader& in) {
+  in.section("adam");
+  in.get(std::span<float>(m_));
+  in.get(std::span<float>(v_));
+  in.get(t_);
+}
+
 }  // namespace aerl

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/aligned_vector.h"
+#include "core/state_io.h"
 
 namespace aerl {
 
@@ -34,6 +35,10 @@ class Adam {
   [[nodiscard]] const AdamConfig& config() const { return config_; }
   /// Steps taken.
   [[nodiscard]] long steps() const { return t_; }
+  /// Writes the moments and the step count.
+  void save(StateWriter& out) const;
+  /// Reads what save() wrote for an optimiser of the same size.
+  void load(StateReader& in);
 
  private:
   AdamConfig config_;

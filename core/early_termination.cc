@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "core/mlp_policy.h"
 
@@ -78,6 +79,19 @@ Evaluation evaluate_with_early_termination(Env& env, std::uint64_t seed, const A
     }
     obs.swap(next);
   }
+}
+
+void StepAverage::save(StateWriter& out) const {
+  out.section("step_average");
+  out.put(mean_);
+  out.put(count_);
+}
+
+void StepAverage::load(StateReader& in) {
+  in.section("step_average");
+  in.get(mean_);
+  in.get(count_);
+  if (mean_.size() != count_.size()) throw std::runtime_error("snapshot step averages: means and counts differ in number");
 }
 
 }  // namespace aerl

@@ -10,6 +10,7 @@
 #include "core/env.h"
 #include "core/evaluation_order.h"
 #include "core/replay_buffer.h"
+#include "core/state_io.h"
 
 namespace aerl {
 
@@ -29,6 +30,10 @@ class StepAverage {
   [[nodiscard]] double at(int t) const { return mean_[t - 1]; }
   /// How many evaluations reached step `t`.
   [[nodiscard]] long count(int t) const { return has(t) ? count_[t - 1] : 0; }
+  /// Writes every index's mean and count.
+  void save(StateWriter& out) const;
+  /// Reads what save() wrote.
+  void load(StateReader& in);
 
  private:
   std::vector<double> mean_;

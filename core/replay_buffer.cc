@@ -30,6 +30,7 @@ void ReplayBuffer::add(std::span<const float> obs, std::span<const float> action
   not_done_[next_] = terminated ? 0.0f : 1.0f;
   next_ = (next_ + 1) % capacity_;
   size_ = std::min(size_ + 1, capacity_);
+  ++added_;
 }
 
 std::size_t ReplayBuffer::slot(std::size_t i) const {
@@ -53,9 +54,13 @@ void ReplayBuffer::append(const ReplayBuffer& staged) {
     next_ = (next_ + 1) % capacity_;
     size_ = std::min(size_ + 1, capacity_);
   }
+  added_ += staged.size_;
 }
 
-void ReplayBuffer::clear() { next_ = size_ = 0; }
+void ReplayBuffer::clear() {
+  next_ = size_ = 0;
+  added_ = 0;
+}
 
 void ReplayBuffer::sample(int batch, Rng& rng, TransitionBatch& out) const {
   assert(size_ > 0 && batch > 0);
@@ -73,6 +78,54 @@ void ReplayBuffer::sample(int batch, Rng& rng, TransitionBatch& out) const {
     std::copy_n(action_.begin() + i * act_dim_, act_dim_, out.action.col(c).data());
     out.reward[c] = reward_[i];
     out.not_done[c] = not_done_[i];
+  }
+}
+
+void ReplayBuffer::save(StateWriter& out, std::uint64_t first, std::uint64_t last) const {
+  if (first > last || last > added_ || first + size_ < added_) {
+    throw std::logic_error("replay buffer save: transitions [" + std::to_string(first) + ", " + std::to_string(last) +
+                           ") are not all held");
+  }
+  out.section("transitions");
+  // At most two runs of consecutive slots, each written array by array.
+  for (std::uint64_t n = first; n < last;) {
+    const std::size_t i = n % capacity_, count = std::min<std::uint64_t>(last - n, capacity_ - i);
+    out.put(std::span<const float>(obs_.data() + i * obs_dim_, count * obs_dim_));
+    out.put(std::span<const float>(action_.data() + i * act_dim_, count * act_dim_));
+    out.put(std::span<const float>(reward_.data() + i, count));
+    out.put(std::span<const float>(next_obs_.data() + i * obs_dim_, count * obs_dim_));
+    out.put(std::span<const float>(not_done_.data() + i, count));
+    n += count;
+  }
+}
+
+void ReplayBuffer::restore(std::uint64_t added) {
+  added_ = added;
+  next_ = added % capacity_;
+  size_ = static_cast<std::size_t>(std::min<std::uint64_t>(added, capacity_));
+}
+
+void ReplayBuffer::load(StateReader& in, std::uint64_t first, std::uint64_t last) {
+  in.section("transitions");
+  const std::uint64_t oldest_held = added_ - size_;
+  std::vector<float> run;
+  // The runs save() wrote (the same split), each copied into the slots of its held transitions.
+  for (std::uint64_t n = first; n < last;) {
+    const std::size_t i = n % capacity_, count = std::min<std::uint64_t>(last - n, capacity_ - i);
+    const std::uint64_t from = std::clamp(oldest_held, n, n + count), to = std::min<std::uint64_t>(added_, n + count);
+    auto into = [&](std::vector<float>& array, int width) {
+      in.get(run);
+      if (run.size() != count * width) throw std::runtime_error("snapshot replay transitions have the wrong width");
+      if (from < to) {
+        std::copy(run.begin() + (from - n) * width, run.begin() + (to - n) * width, array.begin() + (from % capacity_) * width);
+      }
+    };
+    into(obs_, obs_dim_);
+    into(action_, act_dim_);
+    into(reward_, 1);
+    into(next_obs_, obs_dim_);
+    into(not_done_, 1);
+    n += count;
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include "core/mlp.h"
 #include "core/rng.h"
+#include "core/state_io.h"
 
 namespace aerl {
 
@@ -45,6 +46,18 @@ class ReplayBuffer {
   [[nodiscard]] std::size_t size() const { return size_; }
   /// Maximum number of transitions.
   [[nodiscard]] std::size_t capacity() const { return capacity_; }
+  /// Transitions stored since construction or the last clear(), overwritten ones counted: the
+  /// n-th (from 0) sits in slot n % capacity() while it is held.
+  [[nodiscard]] std::uint64_t added() const { return added_; }
+  /// Writes transitions [first, last) of the order they were added in (all of them still held):
+  /// what a snapshot appends since its previous one.
+  void save(StateWriter& out, std::uint64_t first, std::uint64_t last) const;
+  /// Makes the buffer one that has had `added` transitions, the held ones still to be read by
+  /// load(): it then holds the last min(added, capacity) of them.
+  void restore(std::uint64_t added);
+  /// Reads transitions [first, last) as save() wrote them into their slots (those the buffer
+  /// no longer holds after restore() are skipped).
+  void load(StateReader& in, std::uint64_t first, std::uint64_t last);
   /// Observation width.
   [[nodiscard]] int obs_dim() const { return obs_dim_; }
   /// Action width.
@@ -58,6 +71,7 @@ class ReplayBuffer {
   std::size_t capacity_;
   int obs_dim_, act_dim_;
   std::size_t next_ = 0, size_ = 0;
+  std::uint64_t added_ = 0;
   std::vector<float> obs_, action_, reward_, next_obs_, not_done_;
 };
 

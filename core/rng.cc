@@ -54,4 +54,18 @@ double Rng::normal() {
   return u * scale;
 }
 
+void Rng::save(StateWriter& out) const {
+  out.section("rng");
+  out.put(std::span<const std::uint64_t>(s_));
+  out.put(spare_normal_);
+  out.put(has_spare_);
+}
+
+void Rng::load(StateReader& in) {
+  in.section("rng");
+  in.get(std::span<std::uint64_t>(s_));
+  in.get(spare_normal_);
+  in.get(has_spare_);
+}
+
 }  // namespace aerl

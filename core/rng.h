@@ -3,6 +3,8 @@
 
 #include <cstdint>
 
+#include "core/state_io.h"
+
 namespace aerl {
 
 /// xoshiro256** generator seeded through SplitMix64 from a (seed, stream) pair.
@@ -23,6 +25,11 @@ class Rng {
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   /// Standard normal N(0, 1) (Marsaglia's polar method; the second value of each pair is kept).
   double normal();
+
+  /// Writes the generator's whole state.
+  void save(StateWriter& out) const;
+  /// Reads a state save() wrote: the generator then goes on as the saved one would.
+  void load(StateReader& in);
 
  private:
   std::uint64_t s_[4];

@@ -20,10 +20,35 @@ RunLog::RunLog(std::filesystem::path dir) : dir_(std::move(dir)) {
   }
 }
 
+namespace {
+
+// The header line of a table with `columns`.
+std::string header_line(const std::vector<std::string>& columns) {
+  std::string line;
+  for (std::size_t i = 0; i < columns.size(); ++i) line += (i ? "," : "") + columns[i];
+  return line + '\n';
+}
+
+}  // namespace
+
 RunLog::Table::Table(std::filesystem::path path, const std::vector<std::string>& columns)
-    : path_(std::move(path)), columns_(columns.size()) {
-  for (std::size_t i = 0; i < columns.size(); ++i) text_ += (i ? "," : "") + columns[i];
-  text_ += '\n';
+    : path_(std::move(path)), columns_(columns.size()), text_(header_line(columns)) {
+  write_file_atomically(path_, text_);
+}
+
+RunLog::Table::Table(std::filesystem::path path, const std::vector<std::string>& columns, std::size_t keep_rows)
+    : path_(std::move(path)), columns_(columns.size()), text_(header_line(columns)) {
+  std::ifstream in(path_);
+  std::string header, line, kept;
+  if (!std::getline(in, header) || header + '\n' != text_) {
+    throw std::runtime_error("'" + path_.string() + "' does not have the columns of the run it belongs to");
+  }
+  for (; rows_ < keep_rows && std::getline(in, line); ++rows_) kept += line + '\n';
+  if (rows_ < keep_rows) {
+    throw std::runtime_error("'" + path_.string() + "' holds " + std::to_string(rows_) + " rows where its snapshot saw " +
+                             std::to_string(keep_rows));
+  }
+  text_ += kept;
   write_file_atomically(path_, text_);
 }
 
@@ -50,6 +75,11 @@ void RunLog::Table::append(const std::vector<double>& values) {
 
 RunLog::Table RunLog::table(const std::string& name, const std::vector<std::string>& columns) const {
   return Table(dir_ / name, columns);
+}
+
+RunLog::Table RunLog::resume_table(const std::string& name, const std::vector<std::string>& columns,
+                                   std::size_t rows) const {
+  return Table(dir_ / name, columns, rows);
 }
 
 void RunLog::write(const std::string& name, const std::string& text) const {

@@ -31,6 +31,7 @@ class RunLog {
    private:
     friend class RunLog;
     Table(std::filesystem::path path, const std::vector<std::string>& columns);
+    Table(std::filesystem::path path, const std::vector<std::string>& columns, std::size_t keep_rows);
     std::filesystem::path path_;
     std::size_t columns_;
     std::size_t rows_ = 0;
@@ -39,6 +40,11 @@ class RunLog {
 
   /// A new table `name` in the run directory with header `columns` (written at once).
   [[nodiscard]] Table table(const std::string& name, const std::vector<std::string>& columns) const;
+  /// Table `name` as it was after its first `rows` rows, to go on from there (later rows are
+  /// dropped). Throws std::runtime_error when the file's header is not `columns` or it holds
+  /// fewer rows.
+  [[nodiscard]] Table resume_table(const std::string& name, const std::vector<std::string>& columns,
+                                   std::size_t rows) const;
   /// Writes `text` to file `name` in the run directory, atomically.
   void write(const std::string& name, const std::string& text) const;
 

@@ -28,6 +28,8 @@ add_library(aerl_run
   report_figures.cc
   report_html.cc
   run_dir.cc
+  run_lock.cc
+  snapshot.cc
   table1.cc
   text_table.cc
   trainer.cc

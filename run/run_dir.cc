@@ -1,5 +1,6 @@
 #include "run/run_dir.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -16,15 +17,22 @@ constexpr const char* kProgressFile = "progress.csv";
 constexpr const char* kGenerationsFile = "sigma.csv";
 constexpr const char* kLastCheckpoint = "last.ckpt";
 constexpr const char* kBestCheckpoint = "best.ckpt";
+constexpr const char* kStateFile = "state.json";
+constexpr const char* kSnapshotDir = "snapshot";
+// What a run writes, which --force deletes.
+constexpr const char* kRunFiles[] = {kConfigFile, kProgressFile, kGenerationsFile, kLastCheckpoint, kBestCheckpoint,
+                                     kStateFile,  kSnapshotDir};
+constexpr RunState kStates[] = {RunState::running, RunState::finished, RunState::interrupted, RunState::failed};
 
 std::vector<std::string> progress_columns() { return {"steps", "episodes", "wall_s", "fps", "eval_mean", "eval_std"}; }
 
-RunLog open_log(const fs::path& dir, bool force) {
-  if (holds_run(dir) && !force) {
-    throw std::invalid_argument("run directory '" + dir.string() +
-                                "' already holds a run; choose another --out or pass --force");
+// The run files `dir` holds.
+std::vector<std::string> run_files_in(const fs::path& dir) {
+  std::vector<std::string> found;
+  for (const char* name : kRunFiles) {
+    if (fs::exists(dir / name)) found.emplace_back(name);
   }
-  return RunLog(dir);
+  return found;
 }
 
 // Column `name` of `table`; throws naming `file` when it has none.
@@ -74,7 +82,50 @@ std::vector<GenerationRecord> generation_rows(const fs::path& file) {
 
 }  // namespace
 
-RunDir::RunDir(fs::path dir, bool force) : log_(open_log(dir, force)) {}
+std::string to_string(RunState state) {
+  switch (state) {
+    case RunState::running: return "running";
+    case RunState::finished: return "finished";
+    case RunState::interrupted: return "interrupted";
+    case RunState::failed: return "failed";
+  }
+  return "unknown";
+}
+
+RunDir::RunDir(fs::path dir, Mode mode, bool force) : log_(std::move(dir)), lock_(log_.dir()) {
+  const fs::path& at = log_.dir();
+  if (mode == Mode::resume) {
+    if (!fs::exists(at / kConfigFile)) throw std::invalid_argument("'" + at.string() + "' holds no run to resume");
+    return;
+  }
+  const std::vector<std::string> found = run_files_in(at);
+  if (found.empty()) return;
+  if (!force) {
+    const std::optional<RunStatus> status = read_status(at);
+    std::string what = holds_run(at) ? "already holds a run" : "holds a run's files (" + found.front() + ")";
+    if (status) what += " (" + to_string(status->state) + ")";
+    throw std::invalid_argument("run directory '" + at.string() + "' " + what +
+                                "; choose another --out, resume it with `aerl train --resume " + at.string() +
+                                "`, or pass --force to start it anew");
+  }
+  for (const std::string& name : found) fs::remove_all(at / name);
+}
+
+void RunDir::set_state(RunState state, const std::string& reason) const {
+  nlohmann::ordered_json json{{"state", to_string(state)}};
+  if (!reason.empty()) json["reason"] = reason;
+  log_.write(kStateFile, json.dump(2) + "\n");
+}
+
+void RunDir::resume_progress(const std::vector<std::string>& algorithm_columns, std::size_t rows) {
+  std::vector<std::string> columns = progress_columns();
+  columns.insert(columns.end(), algorithm_columns.begin(), algorithm_columns.end());
+  progress_.emplace(log_.resume_table(kProgressFile, columns, rows));
+}
+
+void RunDir::resume_generations(std::size_t rows) {
+  generations_.emplace(log_.resume_table(kGenerationsFile, GenerationRecord::columns(), rows));
+}
 
 void RunDir::write_config(const nlohmann::ordered_json& config) const { log_.write(kConfigFile, config.dump(2) + "\n"); }
 
@@ -103,6 +154,23 @@ void RunDir::save_checkpoints(const Mlp& actor, bool best) const {
 }
 
 bool holds_run(const fs::path& dir) { return fs::exists(dir / kProgressFile); }
+
+std::optional<RunStatus> read_status(const fs::path& dir) {
+  std::ifstream in(dir / kStateFile);
+  if (!in) return std::nullopt;
+  RunStatus status{.locked = is_locked(dir)};
+  try {
+    const nlohmann::json json = nlohmann::json::parse(in);
+    const std::string state = json.at("state").get<std::string>();
+    const auto* known = std::find_if(std::begin(kStates), std::end(kStates), [&](RunState s) { return to_string(s) == state; });
+    if (known == std::end(kStates)) throw std::runtime_error("unknown state '" + state + "'");
+    status.state = *known;
+    status.reason = json.value("reason", "");
+  } catch (const std::exception& error) {
+    throw std::runtime_error("'" + (dir / kStateFile).string() + "': " + error.what());
+  }
+  return status;
+}
 
 RunRecord read_run(const fs::path& dir) {
   const fs::path config_file = dir / kConfigFile, progress_file = dir / kProgressFile;

@@ -8,6 +8,7 @@
 #include "algos/config_fields.h"
 #include "core/env.h"
 #include "run/run_dir.h"
+#include "run/snapshot.h"
 
 namespace aerl {
 
@@ -16,6 +17,8 @@ struct TrainerConfig {
   long steps = 100'000;   ///< Environment-step budget, every individual's steps counted.
   long eval_every = 5'000;  ///< Evaluate after each multiple of this many steps.
   int eval_episodes = 5;  ///< Episodes per evaluation.
+  /// Write a snapshot at the first point between episodes after each multiple of this many steps.
+  long snapshot_every = 10'000;
   /// Throws std::invalid_argument naming the field and value when one is out of range.
   void validate() const;
   /// The named fields.
@@ -41,24 +44,36 @@ struct TrainResult {
   double final_eval_mean = 0;  ///< Mean return of the last evaluation.
   double final_eval_std = 0;   ///< Its standard deviation.
   double best_eval_mean = 0;   ///< Best evaluation mean (whose actor is best.ckpt).
+  bool evaluated = false;      ///< Whether there was an evaluation (an interrupted run may have none).
   bool interrupted = false;    ///< Stopped by a signal before the budget was spent.
+  long resumed_at = -1;        ///< The step its snapshot was taken at, when it resumed (else −1).
+  long snapshots = 0;          ///< Snapshots written by this process.
+  double snapshot_seconds = 0; ///< Their wall-clock seconds in all.
+  SnapshotCost last_snapshot;  ///< What the last one cost.
 };
 
 /// Runs an Algorithm for a step budget. Every `eval_every` steps it evaluates the algorithm's
 /// evaluation actor for `eval_episodes` episodes on its own env instance with its own seeds,
 /// appends a row to progress.csv (the Trainer's columns, then the algorithm's) and writes
 /// last.ckpt and, when the mean improved, best.ckpt; the generations the algorithm reports go
-/// to sigma.csv when `generations` is set. A stop request ends the run after the current unit
-/// of work with a final evaluation, so that all files are complete.
+/// to sigma.csv when `generations` is set. With a Snapshot, it writes one at the first point
+/// between episodes after every `snapshot_every` steps, and a run whose directory holds one
+/// resumes from it: the rows, checkpoints and σ path it then writes are those the run would have
+/// written uninterrupted (but the wall-clock columns, which go on counting from the snapshot's).
+/// A stop request ends the run at the next point between episodes, where a snapshot is written;
+/// no row is added there (an uninterrupted run has none), so that the files are complete and the
+/// run resumes from there. Without a Snapshot, a stop ends it after the current unit of work.
 class Trainer {
  public:
   /// `eval_env` is used for evaluations only; `seed` derives their episode seeds; `dir` receives
-  /// every row and checkpoint.
+  /// every row and checkpoint; `snapshot` (optional) is where the run's state is saved and
+  /// resumed from.
   Trainer(TrainerConfig config, Algorithm& algorithm, Env& eval_env, RunDir& dir, std::uint64_t seed,
-          bool generations);
+          bool generations, Snapshot* snapshot = nullptr);
 
   /// Trains until the budget is spent or `stop` becomes true, reporting progress as `progress`
-  /// says (the run id of its lines is the run directory).
+  /// says (the run id of its lines is the run directory); resumes first when the snapshot exists.
+  /// Warnings of the resume (another git revision or build) go to stderr.
   TrainResult run(const std::atomic<bool>& stop, ProgressOutput progress = ProgressOutput::none);
 
  private:
@@ -68,6 +83,7 @@ class Trainer {
   RunDir& dir_;
   std::uint64_t seed_;
   bool generations_;
+  Snapshot* snapshot_;
 };
 
 }  // namespace aerl

@@ -3,11 +3,13 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <ctime>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "core/compute.h"
+#include "core/data_dir.h"
 #include "run/build_info.h"
 #include "run/run_dir.h"
 
@@ -39,6 +41,7 @@ nlohmann::ordered_json run_metadata(const ExperimentSpec& spec, const nlohmann::
           {"env", spec.env},
           {"seed", spec.seed},
           {"overrides", spec.overrides},
+          {"presets", std::filesystem::absolute(spec.presets.empty() ? data_path("presets") : spec.presets).string()},
           {"git_revision", build_info::kGitRevision},
           {"host", host},
           {"started_at", started},
@@ -54,22 +57,72 @@ nlohmann::ordered_json run_metadata(const ExperimentSpec& spec, const nlohmann::
           {"config", config}};
 }
 
+// What a snapshot must share with the run resuming from it, and what it is warned about.
+nlohmann::ordered_json snapshot_identity(const nlohmann::ordered_json& metadata) {
+  nlohmann::ordered_json identity;
+  for (const char* key : {"algo", "env", "seed", "config", "git_revision", "build"}) identity[key] = metadata.at(key);
+  return identity;
+}
+
 }  // namespace
 
 std::filesystem::path default_run_dir(const ExperimentSpec& spec) {
   return std::filesystem::path("runs") / (spec.algo + "-" + spec.env + "-s" + std::to_string(spec.seed));
 }
 
+ExperimentSpec recorded_experiment(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "config.json";
+  std::ifstream in(file);
+  if (!in) throw std::invalid_argument("'" + dir.string() + "' holds no run to resume (no config.json)");
+  try {
+    const nlohmann::json json = nlohmann::json::parse(in);
+    const nlohmann::json& config = json.at("config");
+    return {.algo = json.at("algo").get<std::string>(),
+            .env = json.at("env").get<std::string>(),
+            .seed = json.at("seed").get<std::uint64_t>(),
+            .steps = config.at("steps").get<long>(),
+            .eval_every = config.at("eval_every").get<long>(),
+            .overrides = json.at("overrides").get<std::vector<std::string>>(),
+            .presets = json.value("presets", std::string())};
+  } catch (const nlohmann::json::exception& error) {
+    throw std::runtime_error("'" + file.string() + "': " + error.what());
+  }
+}
+
 TrainSummary train(const TrainRequest& request, const std::atomic<bool>& stop) {
-  Experiment experiment = make_experiment(request.experiment);
-  const bool population = has_population(request.experiment.algo);
-  RunDir dir(request.out.empty() ? default_run_dir(request.experiment) : request.out, request.force);
-  dir.write_config(run_metadata(request.experiment, experiment.config));
-  Trainer trainer(experiment.trainer, *experiment.algorithm, *experiment.eval_env, dir, request.experiment.seed,
-                  population);
-  TrainSummary summary{.experiment = request.experiment, .dir = dir.path(), .population = population};
-  summary.result = trainer.run(stop, request.progress);
+  const ExperimentSpec spec = request.resume ? recorded_experiment(request.out) : request.experiment;
+  Experiment experiment = make_experiment(spec);
+  const bool population = has_population(spec.algo);
+  RunDir dir(request.out.empty() ? default_run_dir(spec) : request.out,
+             request.resume ? RunDir::Mode::resume : RunDir::Mode::create, request.force);
+  nlohmann::ordered_json metadata = run_metadata(spec, experiment.config);
+  Snapshot snapshot(dir.path(), snapshot_identity(metadata));
+  if (request.resume && snapshot.exists()) {
+    // config.json keeps the start's time and compute; a resume adds its own.
+    nlohmann::ordered_json recorded = nlohmann::ordered_json::parse(std::ifstream(dir.path() / "config.json"));
+    recorded["resumes"].push_back({{"at", metadata["started_at"]},
+                                   {"git_revision", metadata["git_revision"]},
+                                   {"host", metadata["host"]},
+                                   {"compute", metadata["compute"]}});
+    metadata = std::move(recorded);
+  }
+  dir.write_config(metadata);
+  Trainer trainer(experiment.trainer, *experiment.algorithm, *experiment.eval_env, dir, spec.seed, population,
+                  &snapshot);
+  TrainSummary summary{.experiment = spec, .dir = dir.path(), .population = population};
+  try {
+    summary.result = trainer.run(stop, request.progress);
+  } catch (const std::exception& error) {
+    dir.set_state(RunState::failed, error.what());
+    throw;
+  }
   summary.steps = experiment.algorithm->step_account();
+  if (summary.result.interrupted) {
+    dir.set_state(RunState::interrupted);
+  } else {
+    if (!request.keep_snapshot) snapshot.remove();
+    dir.set_state(RunState::finished);
+  }
   return summary;
 }
 

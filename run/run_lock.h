@@ -1,0 +1,26 @@
+#pragma once
+/// @file The lock a process holds on a run directory while it runs it.
+
+#include <filesystem>
+
+namespace aerl {
+
+/// An exclusive lock on a run directory (flock on its `.lock` file, which holds the owner's pid
+/// and host), released when the object is destroyed or the process ends, however it ends.
+class RunLock {
+ public:
+  /// Takes the lock of `dir` (which must exist). Throws std::invalid_argument naming the process
+  /// that holds it when another one does, std::runtime_error when the file cannot be opened.
+  explicit RunLock(const std::filesystem::path& dir);
+  ~RunLock();
+  RunLock(const RunLock&) = delete;
+  RunLock& operator=(const RunLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+/// Whether a process holds the lock of `dir` now.
+bool is_locked(const std::filesystem::path& dir);
+
+}  // namespace aerl
