@@ -100,11 +100,19 @@ const Matrix& ActorCritic::critic_input(const Matrix& obs, const Matrix& action)
   return critic_input_;
 }
 
+bool ActorCritic::parallel_critics(long batch) const {
+  // Below about two million multiply-adds a critic (32 × 64-64 nets: 40 thousand), starting a
+  // thread costs more than the second critic's work, and on a loaded machine a thread that waits
+  // for a core costs a scheduler slice per update.
+  constexpr long kParallelWork = 1L << 21;
+  return critic_count() > 1 && threads() > 1 && batch * static_cast<long>(critics_[0].parameter_count()) >= kParallelWork;
+}
+
 const Eigen::RowVectorXf& ActorCritic::targets(const TransitionBatch& batch, const Matrix& next_action) {
   const Matrix& input = critic_input(batch.next_obs, next_action);
   const ConstMatrixMap in(input.data(), input.rows(), input.cols());
   const int count = critic_count();
-#pragma omp parallel for num_threads(std::min(threads(), count)) if (count > 1 && threads() > 1)
+#pragma omp parallel for num_threads(std::min(threads(), count)) if (parallel_critics(input.cols()))
   for (int i = 0; i < count; ++i) target_q_[i] = target_critics_[i].forward(in);
   y_ = target_q_[0];
   for (int i = 1; i < count; ++i) y_ = y_.cwiseMin(target_q_[i]);
@@ -116,7 +124,7 @@ void ActorCritic::critic_steps(const TransitionBatch& batch, const Eigen::RowVec
   const Matrix& input = critic_input(batch.obs, batch.action);
   const int n = static_cast<int>(input.cols());
   const int count = critic_count();
-#pragma omp parallel for num_threads(std::min(threads(), count)) if (count > 1 && threads() > 1)
+#pragma omp parallel for num_threads(std::min(threads(), count)) if (parallel_critics(n))
   for (int i = 0; i < count; ++i) {
     Mlp& critic = critics_[i];
     const ConstMatrixMap q = critic.forward(ConstMatrixMap(input.data(), input.rows(), n));

@@ -106,6 +106,8 @@ class ActorCritic {
   [[nodiscard]] Rng& rng() { return rng_; }
 
  private:
+  // Whether the critics of a batch of `batch` step on threads: only when each has enough work.
+  [[nodiscard]] bool parallel_critics(long batch) const;
   // Stacks [s; a] into critic_input_.
   const Matrix& critic_input(const Matrix& obs, const Matrix& action);
 

@@ -18,9 +18,19 @@ add_executable(aerl
   rollout_command.cc
   spec_json.cc
   stop_signal.cc
+  sweep_command.cc
+  sweep_mpi.cc
+  sweep_runner.cc
   trace_csv.cc
   train_command.cc
   train_summary.cc
   version.cc
 )
 target_link_libraries(aerl PRIVATE aerl_run aerl_policy_factory CLI11::CLI11 nlohmann_json::nlohmann_json)
+# `aerl sweep` over MPI ranks when MPI is found (Debian: libopenmpi-dev); the build works without.
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_link_libraries(aerl PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(aerl PRIVATE AERL_HAVE_MPI)
+endif()

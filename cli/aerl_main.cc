@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/sweep_runner.h"
 #include "cli/version.h"
 #include "core/compute.h"
 
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   aerl::cli::add_compare_command(app);
   aerl::cli::add_describe_command(app);
   aerl::cli::add_report_command(app);
+  aerl::cli::add_sweep_command(app);
 
   try {
     // CLI11 would report an unknown first word as a missing subcommand; name it instead.
@@ -44,6 +46,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const aerl::cli::Interrupted&) {
     return aerl::cli::kExitInterrupted;
+  } catch (const aerl::cli::SweepFailed&) {
+    return aerl::cli::kExitSomeRunsFailed;
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     std::cerr << "aerl: " << e.what() << " (see aerl --help)\n";

@@ -13,6 +13,10 @@ inline constexpr int kExitInterrupted = 3;
 /// the program exits with kExitInterrupted.
 struct Interrupted {};
 
+/// Thrown by `aerl sweep` when one of its runs failed or was refused, once the others ran: the
+/// program exits with kExitSomeRunsFailed (4).
+struct SweepFailed {};
+
 /// `aerl envs`: the table of registered environments.
 void add_envs_command(CLI::App& app);
 
@@ -30,5 +34,8 @@ void add_describe_command(CLI::App& app);
 
 /// `aerl report`: tabulates finished runs by environment, algorithm and budget.
 void add_report_command(CLI::App& app);
+
+/// `aerl sweep`: runs a sweep file's grid of runs as a job queue.
+void add_sweep_command(CLI::App& app);
 
 }  // namespace aerl::cli

@@ -19,6 +19,7 @@ void add_train_command(CLI::App& app) {
   auto out = std::make_shared<std::string>();
   auto resume = std::make_shared<std::string>();
   auto presets = std::make_shared<std::string>(data_path("presets").string());
+  auto progress = std::make_shared<std::string>("auto");
   ExperimentSpec& e = r->experiment;
   auto* cmd = app.add_subcommand("train", "Train an algorithm on an environment (files in runs/<name>/), or resume a run");
   auto* algo = cmd->add_option("--algo", e.algo, std::string(kAlgorithms) + " (required unless --resume)");
@@ -35,6 +36,10 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--resume", *resume,
                   "Go on with the run in DIR from its snapshot, with its own configuration (bit for bit as if "
                   "never interrupted)");
+  cmd->add_option("--progress", *progress,
+                  "Progress on stderr: auto (a line rewritten in place on a terminal, else lines), terminal, lines "
+                  "(one per evaluation) or none")
+      ->capture_default_str();
   cmd->add_flag("--keep-snapshot", r->keep_snapshot, "Keep the snapshot when the run finishes (deleted otherwise)");
   cmd->callback([=] {
     if (!resume->empty()) {
@@ -53,7 +58,7 @@ void add_train_command(CLI::App& app) {
       r->out = *out;
       r->experiment.presets = *presets;
     }
-    r->progress = stderr_progress();
+    r->progress = progress_output(*progress);
     const TrainSummary summary = train(*r, install_stop_handlers());
     print_summary(summary);
     if (summary.result.interrupted) throw Interrupted{};

@@ -18,6 +18,8 @@ configure_file(build_info.h.in "${PROJECT_BINARY_DIR}/generated/run/build_info.h
 
 add_library(aerl_run
   bootstrap.cc
+  child_process.cc
+  config_difference.cc
   experiment.cc
   learning_curves.cc
   order_stats.cc
@@ -30,6 +32,7 @@ add_library(aerl_run
   run_dir.cc
   run_lock.cc
   snapshot.cc
+  sweep.cc
   table1.cc
   text_table.cc
   trainer.cc

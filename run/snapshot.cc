@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "core/atomic_file.h"
+#include "run/config_difference.h"
 
 namespace aerl {
 namespace {
@@ -46,20 +47,6 @@ bool fault_at(long save) {
   out.close();
   std::raise(SIGKILL);
   std::abort();
-}
-
-// The first field of `ours` whose value differs in `theirs` (or is missing there), as
-// "key: A there, B here"; empty when they are equal.
-std::string first_difference(const nlohmann::json& theirs, const nlohmann::json& ours) {
-  if (!theirs.is_object() || !ours.is_object()) return theirs == ours ? "" : theirs.dump() + " there, " + ours.dump() + " here";
-  for (const auto& [key, value] : ours.items()) {
-    if (!theirs.contains(key)) return key + ": missing there, " + value.dump() + " here";
-    if (theirs[key] != value) return key + ": " + theirs[key].dump() + " there, " + value.dump() + " here";
-  }
-  for (const auto& [key, value] : theirs.items()) {
-    if (!ours.contains(key)) return key + ": " + value.dump() + " there, unknown here";
-  }
-  return "";
 }
 
 }  // namespace

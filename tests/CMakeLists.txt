@@ -68,6 +68,9 @@ aerl_add_test(sparse_reward_test SOURCES algos/sparse_reward_test.cc LIBS aerl_r
 aerl_add_test(cli_test SOURCES cli/cli_test.cc LIBS aerl_core nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(cli_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>")
 add_dependencies(cli_test aerl)
+aerl_add_test(resume_test SOURCES cli/resume_test.cc LIBS aerl_run LABELS cli)
+target_compile_definitions(resume_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>")
+add_dependencies(resume_test aerl)
 aerl_add_test(box2d_test
   SOURCES envs/box2d/bipedal_walker_sim_test.cc envs/box2d/bipedal_walker_test.cc
           envs/box2d/heuristics_test.cc envs/box2d/lunar_lander_sim_test.cc
