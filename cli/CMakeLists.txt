@@ -27,9 +27,7 @@ add_executable(aerl
   version.cc
 )
 target_link_libraries(aerl PRIVATE aerl_run aerl_policy_factory CLI11::CLI11 nlohmann_json::nlohmann_json)
-# `aerl sweep` over MPI ranks when MPI is found (Debian: libopenmpi-dev); the build works without.
-set(MPI_CXX_SKIP_MPICXX ON)
-find_package(MPI COMPONENTS CXX)
+# `aerl sweep` over MPI ranks when the build has MPI (see cmake/AerlDependencies.cmake).
 if(MPI_CXX_FOUND)
   target_link_libraries(aerl PRIVATE MPI::MPI_CXX)
   target_compile_definitions(aerl PRIVATE AERL_HAVE_MPI)

@@ -30,6 +30,10 @@ if(NOT AERL_PYTHON_ONLY)
   find_package(CLI11 2.1 REQUIRED)
   find_package(benchmark REQUIRED)
   find_package(GTest REQUIRED)
+  # `aerl sweep` over MPI ranks when MPI is found (Debian: libopenmpi-dev, openmpi-bin); the
+  # build works without it. Only MPI's C API is used (from C++).
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI COMPONENTS CXX)
 endif()
 
 # Bullet in double precision (Debian's bullet-float64 build), because PyBullet is built in double:

@@ -82,12 +82,10 @@ std::vector<std::uint64_t> seeds(const YAML::Node& node, const fs::path& file) {
 
 long budget(const YAML::Node& node, const std::string& env, const fs::path& file) {
   if (!node) fail(file, "steps is missing");
-  YAML::Node value = node;
-  if (node.IsMap()) {
-    value = node[env];
-    if (!value) fail(file, "steps gives no budget for " + env);
-  }
-  const long steps = scalar<long>(value, file, "steps");
+  // (A YAML::Node assigned to copies into the node it refers to: two names, no assignment.)
+  const YAML::Node per_env = node.IsMap() ? node[env] : YAML::Node();
+  if (node.IsMap() && !per_env) fail(file, "steps gives no budget for " + env);
+  const long steps = scalar<long>(node.IsMap() ? per_env : node, file, "steps");
   if (steps < 1) fail(file, "steps must be ≥ 1 (" + env + ")");
   return steps;
 }

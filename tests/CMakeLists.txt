@@ -71,6 +71,16 @@ add_dependencies(cli_test aerl)
 aerl_add_test(resume_test SOURCES cli/resume_test.cc LIBS aerl_run LABELS cli)
 target_compile_definitions(resume_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>")
 add_dependencies(resume_test aerl)
+aerl_add_test(sweep_test SOURCES cli/sweep_test.cc LIBS aerl_run LABELS cli)
+target_compile_definitions(sweep_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>")
+add_dependencies(sweep_test aerl)
+# The same sweep over two MPI ranks, when the build has MPI (label mpi).
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  aerl_add_test(sweep_mpi_test SOURCES cli/sweep_mpi_test.cc LIBS aerl_run LABELS mpi)
+  target_compile_definitions(sweep_mpi_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>"
+                             AERL_MPIRUN="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(sweep_mpi_test aerl)
+endif()
 aerl_add_test(box2d_test
   SOURCES envs/box2d/bipedal_walker_sim_test.cc envs/box2d/bipedal_walker_test.cc
           envs/box2d/heuristics_test.cc envs/box2d/lunar_lander_sim_test.cc

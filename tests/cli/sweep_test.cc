@@ -1,0 +1,95 @@
+// `aerl sweep`: a small grid run as a job queue, rerun (finished runs skipped, interrupted ones
+// resumed), sharded, refused where a run of another configuration is.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tests/cli/sweep_fixture.h"
+
+namespace aerl {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::kRuns;
+using testing::slurp;
+using testing::sweep_text;
+using SweepTest = testing::SweepTest;
+
+TEST_F(SweepTest, RunsEveryJobTwoAtATimeThenSkipsThemAndReports) {
+  ASSERT_EQ(aerl({"sweep", file_.string(), "--jobs", "2", "--no-plots"}).code, 0) << log();
+  for (const char* run : kRuns) {
+    EXPECT_NE(slurp(root_ / run / "state.json").find("finished"), std::string::npos) << run;
+    EXPECT_NE(slurp(root_ / run / "train.log").find("files in"), std::string::npos) << run << ": its summary";
+    EXPECT_NE(log().find(std::string(run) + " finished in"), std::string::npos) << log();
+    EXPECT_NE(log().find((root_ / run).string() + ": 0/3000 steps, no evaluation yet"), std::string::npos)
+        << "its progress lines";
+  }
+  EXPECT_NE(log().find("4 jobs, 2 at a time, 1 thread each"), std::string::npos) << log();
+  EXPECT_NE(log().find("done: 4 finished, 0 skipped, 0 failed, 0 refused, 0 to go"), std::string::npos) << log();
+  EXPECT_TRUE(fs::exists(root_ / "report" / "report.md"));
+  const std::string progress = slurp(root_ / kRuns[1] / "progress.csv");
+  ASSERT_EQ(aerl({"sweep", file_.string(), "--no-report"}).code, 0) << log();
+  EXPECT_NE(log().find("done: 0 finished, 4 skipped"), std::string::npos) << log();
+  EXPECT_EQ(slurp(root_ / kRuns[1] / "progress.csv"), progress) << "a finished run is not run again";
+}
+
+TEST_F(SweepTest, AnInterruptedSweepResumesItsRunsWhereTheyStopped) {
+  std::ofstream(file_) << sweep_text(root_, 60000);
+  {
+    ChildProcess sweep(AERL_BINARY, {"sweep", file_.string(), "--jobs", "2", "--no-report"}, {}, dir_ / "log.txt");
+    while (!fs::exists(root_ / kRuns[0] / "snapshot" / "state.bin")) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    sweep.send(SIGINT);
+    EXPECT_EQ(sweep.wait().code, 3) << log();
+  }
+  EXPECT_NE(slurp(root_ / kRuns[0] / "state.json").find("interrupted"), std::string::npos);
+  EXPECT_EQ(aerl({"sweep", file_.string(), "--list"}).code, 0);
+  EXPECT_NE(log().find(kRuns[0] + std::string("\tto resume")), std::string::npos) << log();
+  EXPECT_NE(log().find(kRuns[2] + std::string("\tto start")), std::string::npos) << log();
+}
+
+TEST_F(SweepTest, ShardsSplitTheJobsAndARunOfAnotherConfigurationIsRefused) {
+  ASSERT_EQ(aerl({"sweep", file_.string(), "--shard", "1/2", "--no-report"}).code, 0) << log();
+  EXPECT_FALSE(fs::exists(root_ / kRuns[0])) << "shard 1/2 runs jobs 1 and 3 (from 0)";
+  EXPECT_TRUE(fs::exists(root_ / kRuns[1] / "progress.csv"));
+  EXPECT_TRUE(fs::exists(root_ / kRuns[3] / "progress.csv"));
+  std::ofstream(file_) << sweep_text(root_, 2000);  // another budget
+  EXPECT_EQ(aerl({"sweep", file_.string(), "--shard", "1/2", "--no-report"}).code, 4) << log();
+  EXPECT_NE(log().find("another configuration (config steps: 3000 there, 2000 here); --force starts it anew"),
+            std::string::npos)
+      << log();
+  EXPECT_EQ(aerl({"sweep", file_.string(), "--shard", "2/2"}).code, 2);
+  EXPECT_NE(log().find("expected i/n with n ≥ 1 and 0 ≤ i < n"), std::string::npos) << log();
+}
+
+TEST_F(SweepTest, BadSweepFilesAreRefusedBeforeAnythingRuns) {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"root: r\nenvs: [Pendulm-v1]\nalgos: [td3]\nseeds: 1\nsteps: 100\n", "job td3-Pendulm-v1-s0"},
+      {"root: r\nenvs: [Pendulum-v1]\nalgos: [td3, td3]\nseeds: 1\nsteps: 100\n", "two algos entries are labelled 'td3'"},
+      {"root: r\nenvs: [Pendulum-v1]\nalgos: [td3]\nseeds: 1\nsteps: {HalfCheetahBulletEnv-v0: 5}\n",
+       "steps gives no budget for Pendulum-v1"},
+      {"root: r\nenvs: [Pendulum-v1]\nalgos: [td3]\nseeds: 1\nsteps: 100\nset: [gama=0.9]\n", "gama"},
+      {"root: r\nenvs: [Pendulum-v1]\nalgos: [td3]\nseeds: 1\nstep: 100\n", "unknown key 'step'"},
+      {"root: r\nenvs: [Pendulum-v1]\nalgos: [td3]\nseeds: [1, 1]\nsteps: 100\n", "seeds repeat a seed"},
+      {"root: r\nenvs: [Pendulum-v1]\nalgos: [td3]\nseeds: 1\nsteps: 0\n", "steps must be ≥ 1"},
+  };
+  for (const auto& [text, needle] : cases) {
+    std::ofstream(file_) << text;
+    EXPECT_EQ(aerl({"sweep", file_.string()}).code, 2) << text;
+    EXPECT_NE(log().find(needle), std::string::npos) << text << "\n" << log();
+    EXPECT_FALSE(fs::exists(dir_ / "r")) << text;
+  }
+  EXPECT_EQ(aerl({"sweep", (dir_ / "missing.yml").string()}).code, 2);
+  EXPECT_NE(log().find("not found"), std::string::npos) << log();
+}
+
+
+}  // namespace
+}  // namespace aerl
