@@ -1,7 +1,10 @@
 // `aerl compare`: trains several algorithms on one env with the same budget and seed, then
 // prints their final scores, wall-clock, environment steps and what early termination saved.
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <stdexcept>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -12,6 +15,8 @@
 #include "cli/stop_signal.h"
 #include "cli/train_summary.h"
 #include "core/data_dir.h"
+#include "run/run_dir.h"
+#include "run/sweep.h"
 #include "run/training.h"
 
 namespace aerl::cli {
@@ -26,12 +31,13 @@ struct CompareOptions {
   std::string out;
   long eval_every = 0;
   std::string presets;
+  bool force = false;
 };
 
-// "name[:key=value[:key=value...]]" → the algorithm name and its overrides.
-TrainRequest entry_request(const CompareOptions& c, const std::string& entry) {
-  TrainRequest r{.force = true, .progress = stderr_progress()};
-  ExperimentSpec& o = r.experiment;
+// "name[:key=value[:key=value...]]" → the entry's job: its algorithm, overrides and directory.
+SweepJob entry_job(const CompareOptions& c, const std::string& entry) {
+  SweepJob job{.label = entry};
+  ExperimentSpec& o = job.spec;
   std::stringstream parts(entry);
   std::getline(parts, o.algo, ':');
   for (std::string kv; std::getline(parts, kv, ':');) o.overrides.push_back(kv);
@@ -45,17 +51,69 @@ TrainRequest entry_request(const CompareOptions& c, const std::string& entry) {
     if (ch == ':' || ch == '=' || ch == '/') ch = '_';
   }
   const std::string base = c.out.empty() ? "runs/compare-" + c.env + "-s" + std::to_string(c.seed) : c.out;
-  r.out = base + "/" + label;
-  return r;
+  job.dir = std::filesystem::path(base) / label;
+  return job;
+}
+
+// The summary of a finished run, from its files.
+TrainSummary recorded_summary(const SweepJob& job) {
+  const RunRecord r = read_run(job.dir);
+  const ProgressRow& last = r.progress.back();
+  TrainSummary s{.experiment = job.spec, .dir = job.dir, .steps = r.steps, .population = r.population};
+  s.result = {.steps = last.steps, .episodes = last.episodes, .wall_s = last.wall_s, .final_eval_mean = last.eval_mean,
+              .final_eval_std = last.eval_std, .evaluated = true};
+  s.result.best_eval_mean = last.eval_mean;
+  for (const ProgressRow& row : r.progress) s.result.best_eval_mean = std::max(s.result.best_eval_mean, row.eval_mean);
+  return s;
+}
+
+// The entries' jobs, every one validated and planned before any trains: the same rules as
+// `aerl sweep` (finished runs kept, unfinished ones resumed, another configuration refused
+// unless --force).
+std::vector<std::pair<SweepJob, JobPlan>> planned_jobs(const CompareOptions& c) {
+  std::vector<std::pair<SweepJob, JobPlan>> jobs;
+  for (const std::string& entry : c.algos) {
+    SweepJob job = entry_job(c, entry);
+    for (const auto& [other, plan] : jobs) {
+      if (other.dir == job.dir) throw std::invalid_argument("--algos names '" + entry + "' twice");
+    }
+    try {
+      resolve_config(job.spec);
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument("--algos entry '" + entry + "': " + error.what());
+    }
+    const JobPlan plan = plan_job(job, c.force);
+    if (plan.action == JobAction::busy || plan.action == JobAction::conflict) {
+      throw std::invalid_argument("'" + job.dir.string() + "': " + plan.reason);
+    }
+    jobs.emplace_back(std::move(job), plan);
+  }
+  return jobs;
 }
 
 void run(const CompareOptions& c) {
   std::vector<std::pair<std::string, TrainSummary>> rows;
-  for (const std::string& entry : c.algos) {
-    std::printf("== %s on %s (%ld steps, seed %llu)\n", entry.c_str(), c.env.c_str(), c.steps,
-                static_cast<unsigned long long>(c.seed));
+  for (const auto& [job, plan] : planned_jobs(c)) {
+    std::printf("== %s on %s (%ld steps, seed %llu)%s\n", job.label.c_str(), c.env.c_str(), c.steps,
+                static_cast<unsigned long long>(c.seed),
+                plan.action == JobAction::done     ? ": finished before, kept"
+                : plan.action == JobAction::resume ? ": resumed"
+                                                   : "");
     std::fflush(stdout);
-    rows.emplace_back(entry, train(entry_request(c, entry), install_stop_handlers()));
+    if (plan.action == JobAction::done) {
+      rows.emplace_back(job.label, recorded_summary(job));
+    } else {
+      const TrainRequest request{.experiment = job.spec,
+                                 .out = job.dir,
+                                 .force = true,
+                                 .resume = plan.action == JobAction::resume,
+                                 .progress = stderr_progress()};
+      rows.emplace_back(job.label, train(request, install_stop_handlers()));
+      if (rows.back().second.result.interrupted) {
+        print_summary(rows.back().second);
+        throw Interrupted{};
+      }
+    }
     print_summary(rows.back().second);
   }
   std::printf("\n%s, seed %llu, budget %ld environment steps per run (every individual's counted)\n", c.env.c_str(),
@@ -90,6 +148,11 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("--eval-every", c->eval_every, "Evaluate every E steps (default: each preset's)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--presets", c->presets, "Directory of <algo>.yml presets")->capture_default_str();
+  cmd->add_flag("--force", c->force, "Start anew the entries whose directory holds a run of another configuration");
+  cmd->footer(
+      "Each entry's run goes to OUT/<entry>; as in `aerl sweep`, a finished run of the same configuration is\n"
+      "kept (not trained again), an unfinished one resumed, a run of another configuration refused unless --force.\n"
+      "Every entry is checked before the first one trains.");
   cmd->callback([c] { run(*c); });
 }
 

@@ -72,7 +72,7 @@ aerl_add_test(resume_test SOURCES cli/resume_test.cc LIBS aerl_run LABELS cli)
 target_compile_definitions(resume_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>")
 add_dependencies(resume_test aerl)
 aerl_add_test(sweep_test SOURCES cli/sweep_test.cc LIBS aerl_run LABELS cli)
-target_compile_definitions(sweep_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>")
+target_compile_definitions(sweep_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>" AERL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(sweep_test aerl)
 # The same sweep over two MPI ranks, when the build has MPI (label mpi).
 if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -90,6 +91,42 @@ TEST_F(SweepTest, BadSweepFilesAreRefusedBeforeAnythingRuns) {
   EXPECT_NE(log().find("not found"), std::string::npos) << log();
 }
 
+
+TEST_F(SweepTest, CompareKeepsFinishedRunsAndRefusesDuplicatesAndOtherConfigurations) {
+  const fs::path out = dir_ / "compare";
+  const std::vector<std::string> args{"--threads", "1",  "compare", "--env", "Pendulum-v1", "--steps",
+                                      "400",       "--out", out.string(), "--algos", "td3,ddpg"};
+  ASSERT_EQ(aerl(args).code, 0) << log();
+  const std::string progress = slurp(out / "td3" / "progress.csv");
+  ASSERT_EQ(aerl(args).code, 0) << log();
+  EXPECT_NE(log().find("== td3 on Pendulum-v1 (400 steps, seed 0): finished before, kept"), std::string::npos) << log();
+  EXPECT_EQ(slurp(out / "td3" / "progress.csv"), progress);
+  std::vector<std::string> twice = args;
+  twice.back() = "td3,td3";
+  EXPECT_EQ(aerl(twice).code, 2);
+  EXPECT_NE(log().find("--algos names 'td3' twice"), std::string::npos) << log();
+  std::vector<std::string> bad = args;
+  bad.back() = "td3:gamma=0.5,ddpg:gamma=5";
+  EXPECT_EQ(aerl(bad).code, 2);
+  EXPECT_NE(log().find("--algos entry 'ddpg:gamma=5': gamma is 5"), std::string::npos) << log();
+  EXPECT_FALSE(fs::exists(out / "td3_gamma_0.5")) << "no entry trains before every entry is checked";
+  std::vector<std::string> longer = args;
+  longer[6] = "500";
+  EXPECT_EQ(aerl(longer).code, 2);
+  EXPECT_NE(log().find("another configuration (config steps: 400 there, 500 here)"), std::string::npos) << log();
+  longer.push_back("--force");
+  EXPECT_EQ(aerl(longer).code, 0) << log();
+}
+
+TEST_F(SweepTest, TheShippedSweepFilesHoldTheirGrids) {
+  ASSERT_EQ(aerl({"sweep", AERL_SOURCE_DIR "/data/sweeps/table1.yml", "--list"}).code, 0) << log();
+  const std::string table1 = log();
+  EXPECT_EQ(std::count(table1.begin(), table1.end(), '\n'), 9 * 5 * 5) << "9 tasks, 5 algorithms, 5 seeds";
+  EXPECT_NE(table1.find("runs/table1/aerl-td3-Walker2DBulletEnv-v0-s4\tto start"), std::string::npos) << table1;
+  ASSERT_EQ(aerl({"sweep", AERL_SOURCE_DIR "/data/sweeps/table1-small.yml", "--list"}).code, 0) << log();
+  const std::string small = log();
+  EXPECT_EQ(std::count(small.begin(), small.end(), '\n'), 2 * 5 * 3);
+}
 
 }  // namespace
 }  // namespace aerl

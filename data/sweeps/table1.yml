@@ -1,0 +1,28 @@
+# The paper's Table 1 grid: its nine tasks, the five algorithms built here, 5 seeds.
+# Robot budgets are the paper's (Section 4.2: every individual's environment steps count).
+# The paper states no budget for the classic tasks; these are ours: 100k Pendulum, 300k
+# MountainCarContinuous, 1M LunarLanderContinuous, 2M BipedalWalker.
+# Run: aerl sweep data/sweeps/table1.yml (or a shard of it per machine: --shard i/n, i from 0).
+root: runs/table1
+envs:
+  - HalfCheetahBulletEnv-v0
+  - SwimmerBulletEnv-v0
+  - HopperBulletEnv-v0
+  - AntBulletEnv-v0
+  - Walker2DBulletEnv-v0
+  - BipedalWalker-v3
+  - LunarLanderContinuous-v3
+  - MountainCarContinuous-v0
+  - Pendulum-v1
+algos: [aerl-ddpg, aerl-td3, erl, td3, ddpg]
+seeds: 5
+steps:
+  HalfCheetahBulletEnv-v0: 2000000
+  SwimmerBulletEnv-v0: 2000000
+  HopperBulletEnv-v0: 4000000
+  AntBulletEnv-v0: 6000000
+  Walker2DBulletEnv-v0: 8000000
+  BipedalWalker-v3: 2000000
+  LunarLanderContinuous-v3: 1000000
+  MountainCarContinuous-v0: 300000
+  Pendulum-v1: 100000
