@@ -24,7 +24,8 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 packages=(build-essential cmake ninja-build libeigen3-dev libbullet-dev libbox2d-dev
           libtinyxml2-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libbenchmark-dev libgtest-dev
-          libopenblas-openmp-dev python3-matplotlib python3-dev python3-venv pybind11-dev)
+          libopenblas-openmp-dev python3-matplotlib python3-dev python3-venv pybind11-dev
+          libopenmpi-dev openmpi-bin)
 # What only the tests need besides: the browser of the `browser` label.
 test_packages=(chromium)
 

@@ -3,6 +3,7 @@
 // writes the report of its root.
 
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -70,6 +71,11 @@ void run(const SweepCommand& c, bool threads_given) {
   if (mpi && c.jobs > 0) throw std::invalid_argument("--jobs is for one machine; under mpirun each rank runs one job at a time");
   SweepOptions options{.threads = threads_given ? threads() : 1, .force = c.force};
   options.jobs = c.jobs > 0 ? c.jobs : std::max(1, available_cores() / options.threads);
+  if (mpi) {
+    // One run per rank: the runs sharing this machine are its ranks.
+    const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+    options.jobs = local != nullptr && std::atoi(local) > 0 ? std::atoi(local) : 1;
+  }
   SweepRunner runner(std::move(jobs), options);
   const std::atomic<bool>& stop = install_stop_handlers();
   bool reporter = true;

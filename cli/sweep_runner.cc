@@ -56,7 +56,8 @@ RunningJob SweepRunner::spawn(std::size_t index, const JobPlan& plan) const {
   std::filesystem::create_directories(job.dir);
   return {index,
           std::make_unique<ChildProcess>(this_program(), train_arguments(job, plan, options_.threads),
-                                         std::vector<std::string>{}, job.dir / "train.log", false),
+                                         std::vector<std::string>{"AERL_SWEEP_JOBS=" + std::to_string(options_.jobs)},
+                                         job.dir / "train.log", false),
           std::chrono::steady_clock::now()};
 }
 

@@ -16,7 +16,7 @@ namespace aerl::cli {
 
 /// How a sweep runs its jobs.
 struct SweepOptions {
-  int jobs = 1;          ///< Runs at once (per MPI rank).
+  int jobs = 1;          ///< Runs at once on this machine (under MPI: its ranks, one run each).
   int threads = 1;       ///< Threads of each run.
   bool force = false;    ///< Start anew the runs of another configuration.
 };

@@ -16,8 +16,14 @@
 namespace aerl {
 namespace {
 
-// What the matrix products ran on, with how many threads, and how loaded the machine was at the
-// start: wall-clock figures depend on all three.
+// Runs a sweep runs at once beside this one (AERL_SWEEP_JOBS, set by `aerl sweep`), 1 alone.
+int jobs_at_once() {
+  const char* jobs = std::getenv("AERL_SWEEP_JOBS");
+  return jobs != nullptr && std::atoi(jobs) > 0 ? std::atoi(jobs) : 1;
+}
+
+// What the matrix products ran on, with how many threads, how many runs shared the machine and
+// how loaded it was at the start: wall-clock figures depend on all of them.
 nlohmann::ordered_json compute_metadata() {
   const ComputeBackend backend = compute_backend();
   double load[1] = {-1.0};
@@ -26,6 +32,7 @@ nlohmann::ordered_json compute_metadata() {
           {"kernels", backend.kernels},
           {"simd", backend.simd},
           {"threads", threads()},
+          {"jobs", jobs_at_once()},
           {"cores", available_cores()},
           {"load_average_1min", load[0]}};
 }

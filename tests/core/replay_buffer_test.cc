@@ -75,5 +75,48 @@ TEST(ReplayBufferTest, RefusesBadShapes) {
   EXPECT_THROW(a.append(b), std::invalid_argument);
 }
 
+TEST(ReplayBufferTest, SegmentsSavedAsTheyCameRestoreTheRingSlotForSlot) {
+  // Capacity 4, ten transitions in three segments: the ring wrapped twice, [6, 10) held.
+  ReplayBuffer b(4, 2, 1);
+  std::vector<std::string> segments;
+  const std::pair<std::uint64_t, std::uint64_t> ranges[] = {{0, 3}, {3, 7}, {7, 10}};
+  for (const auto& [first, last] : ranges) {
+    for (std::uint64_t n = first; n < last; ++n) add(b, static_cast<float>(n));
+    StateWriter out;
+    b.save(out, std::max<std::uint64_t>(first, b.added() - b.size()), last);
+    segments.push_back(out.bytes());
+  }
+  ReplayBuffer r(4, 2, 1);
+  r.restore(b.added());
+  EXPECT_EQ(r.size(), 4u);
+  // Segment 1 was saved from 3 (its transitions 3…6, of which 6 is still held), segment 2 whole.
+  StateReader first(segments[1]), second(segments[2]);
+  r.load(first, 3, 7);
+  r.load(second, 7, 10);
+  Rng r1(5), r2(5);
+  TransitionBatch x, y;
+  b.sample(64, r1, x);
+  r.sample(64, r2, y);
+  EXPECT_EQ(x.reward, y.reward);
+  EXPECT_EQ(x.obs, y.obs);
+  EXPECT_EQ(std::set<float>(y.reward.data(), y.reward.data() + 64), (std::set<float>{6, 7, 8, 9}));
+  // Adding goes on in the same slots.
+  add(b, 10.0f);
+  add(r, 10.0f);
+  b.sample(64, r1, x);
+  r.sample(64, r2, y);
+  EXPECT_EQ(x.reward, y.reward);
+  EXPECT_EQ(r.added(), 11u);
+}
+
+TEST(ReplayBufferTest, SavingTransitionsNoLongerHeldIsAnError) {
+  ReplayBuffer b(2, 2, 1);
+  for (int i = 0; i < 5; ++i) add(b, static_cast<float>(i));
+  StateWriter out;
+  EXPECT_THROW(b.save(out, 0, 5), std::logic_error);
+  StateReader truncated(std::string_view("\x01\x02", 2));
+  EXPECT_THROW(b.load(truncated, 3, 5), std::runtime_error);
+}
+
 }  // namespace
 }  // namespace aerl
