@@ -31,7 +31,8 @@ void print_summary(const TrainSummary& s) {
   if (r.interrupted) {
     std::printf("interrupted; resume with: aerl train --resume %s\n", s.dir.string().c_str());
   } else if (r.resumed_at >= 0) {
-    std::printf("resumed at step %ld\n", r.resumed_at);
+    std::printf("resumed at step %ld (its snapshot: %.1f MB read in %.2f s)\n", r.resumed_at, r.resume_bytes / 1e6,
+                r.resume_seconds);
   }
 }
 

@@ -97,6 +97,7 @@ SnapshotCost Snapshot::save(const StateWriter& trainer_state, Algorithm& algorit
 }
 
 LoadedSnapshot Snapshot::load(Algorithm& algorithm) {
+  const auto start = std::chrono::steady_clock::now();
   const fs::path state_file = dir_ / kStateFile;
   const std::string bytes = read_file(state_file);
   StateReader file(bytes);
@@ -138,6 +139,7 @@ LoadedSnapshot Snapshot::load(Algorithm& algorithm) {
   for (const auto& [first, last] : segments_) {
     const fs::path segment_file = dir_ / segment_name(first, last);
     const std::string segment = read_file(segment_file);
+    loaded.bytes += segment.size();
     StateReader in(segment);
     try {
       buffer.load(in, first, last);
@@ -152,6 +154,8 @@ LoadedSnapshot Snapshot::load(Algorithm& algorithm) {
   algorithm.load(in);
   if (in.remaining() != 0) throw std::runtime_error("'" + state_file.string() + "' holds more state than the algorithm reads");
   delete_unused();
+  loaded.bytes += bytes.size();
+  loaded.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return loaded;
 }
 

@@ -33,6 +33,8 @@ struct SnapshotCost {
 struct LoadedSnapshot {
   std::string trainer_state;          ///< The Trainer's part of the state.
   std::vector<std::string> warnings;  ///< What differs but does not prevent the resume (revision, build).
+  std::uintmax_t bytes = 0;           ///< Bytes read (state and segments).
+  double seconds = 0.0;               ///< Wall-clock seconds the reading took.
 };
 
 /// The snapshot of one run directory.

@@ -91,6 +91,8 @@ TrainResult Trainer::run(const std::atomic<bool>& stop, ProgressOutput progress)
     dir_.resume_progress(algorithm_.log_columns(), loop.progress_rows);
     if (generations_) dir_.resume_generations(loop.generation_rows);
     result.resumed_at = loop.steps;
+    result.resume_bytes = loaded.bytes;
+    result.resume_seconds = loaded.seconds;
   } else {
     dir_.start_progress(algorithm_.log_columns());
     if (generations_) dir_.start_generations();
@@ -106,7 +108,8 @@ TrainResult Trainer::run(const std::atomic<bool>& stop, ProgressOutput progress)
   };
   if (progress == ProgressOutput::lines) {
     if (result.resumed_at >= 0) {
-      std::fprintf(stderr, "%s: resumed at %ld/%ld steps from its snapshot\n", run_id.c_str(), loop.steps, config_.steps);
+      std::fprintf(stderr, "%s: resumed at %ld/%ld steps from its snapshot (%.1f MB read in %.2f s)\n", run_id.c_str(),
+                   loop.steps, config_.steps, result.resume_bytes / 1e6, result.resume_seconds);
     } else {
       std::fprintf(stderr, "%s: 0/%ld steps, no evaluation yet (the first at %ld steps)\n", run_id.c_str(),
                    config_.steps, std::min(config_.eval_every, config_.steps));

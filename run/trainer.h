@@ -47,6 +47,8 @@ struct TrainResult {
   bool evaluated = false;      ///< Whether there was an evaluation (an interrupted run may have none).
   bool interrupted = false;    ///< Stopped by a signal before the budget was spent.
   long resumed_at = -1;        ///< The step its snapshot was taken at, when it resumed (else −1).
+  std::uintmax_t resume_bytes = 0;  ///< Bytes of the snapshot it resumed from.
+  double resume_seconds = 0;   ///< Seconds reading it took.
   long snapshots = 0;          ///< Snapshots written by this process.
   double snapshot_seconds = 0; ///< Their wall-clock seconds in all.
   SnapshotCost last_snapshot;  ///< What the last one cost.

@@ -97,6 +97,12 @@ ExperimentSpec recorded_experiment(const std::filesystem::path& dir) {
 }
 
 TrainSummary train(const TrainRequest& request, const std::atomic<bool>& stop) {
+  if (request.resume) {
+    const std::optional<RunStatus> status = read_status(request.out);
+    if (status && status->state == RunState::finished) {
+      throw std::invalid_argument("the run in '" + request.out.string() + "' is finished; nothing to resume");
+    }
+  }
   const ExperimentSpec spec = request.resume ? recorded_experiment(request.out) : request.experiment;
   Experiment experiment = make_experiment(spec);
   const bool population = has_population(spec.algo);

@@ -1,4 +1,4 @@
-// The training loop: budget, evaluation rows, checkpoints, complete files on a stop request,
+// The training loop: budget, evaluation rows, checkpoints, a stop between episodes with a snapshot,
 // and what reaches the replay buffer at truncation versus termination.
 
 #include "run/trainer.h"
@@ -83,17 +83,26 @@ TEST_F(TrainerTest, EvaluatesEveryEStepsAndWritesCompleteFiles) {
   }
 }
 
-TEST_F(TrainerTest, StopRequestEndsWithAFinalEvaluation) {
+TEST_F(TrainerTest, AStopRequestEndsBetweenEpisodesWithASnapshotAndNoExtraRow) {
   TimerEnv env(-1, 10), eval_env(-1, 10);
   OffPolicyAlgorithm algo(std::make_unique<Td3>(1, 1, tiny(), Rng(1)), env, Rng(2));
   RunDir dir(dir_, false);
-  Trainer trainer(TrainerConfig{.steps = 1000, .eval_every = 500, .eval_episodes = 1}, algo, eval_env, dir, 3, false);
-  std::atomic<bool> stop{true};
+  Snapshot snapshot(dir_, {{"algo", "td3"}, {"env", "Timer-v0"}, {"seed", 3}, {"config", {}}, {"git_revision", "x"},
+                           {"build", "y"}});
+  Trainer trainer(TrainerConfig{.steps = 1000, .eval_every = 500, .eval_episodes = 1}, algo, eval_env, dir, 3, false,
+                  &snapshot);
+  std::atomic<bool> stop{false};
+  // The request comes during the first episode: the run ends at its end, step 10.
+  algo.iterate();
+  stop = true;
   const TrainResult r = trainer.run(stop);
   EXPECT_TRUE(r.interrupted);
-  EXPECT_EQ(r.steps, 0);
-  EXPECT_EQ(lines(dir_ / "progress.csv").size(), 2u);
-  EXPECT_TRUE(fs::exists(dir_ / "best.ckpt"));
+  EXPECT_EQ(r.steps, 9) << "the trainer's own steps: the episode's other nine";
+  EXPECT_TRUE(algo.between_episodes());
+  EXPECT_EQ(r.snapshots, 1);
+  EXPECT_TRUE(snapshot.exists());
+  EXPECT_FALSE(r.evaluated);
+  EXPECT_EQ(lines(dir_ / "progress.csv").size(), 1u) << "an uninterrupted run has no row at step 10";
 }
 
 TEST_F(TrainerTest, BufferKeepsBootstrappingThroughTruncation) {
