@@ -60,7 +60,8 @@ aerl_add_test(algos_test
   LIBS aerl_run LABELS unit)
 aerl_add_test(run_test
   SOURCES run/bootstrap_test.cc run/experiment_test.cc run/learning_curves_test.cc run/order_stats_test.cc
-          run/published_scores_test.cc run/report_figures_test.cc run/run_dir_test.cc run/table1_test.cc
+          run/published_scores_test.cc run/report_figures_test.cc run/run_dir_test.cc run/snapshot_test.cc
+          run/table1_test.cc
           run/trainer_test.cc run/training_test.cc
   LIBS aerl_run LABELS unit)
 aerl_add_test(learning_test SOURCES algos/learning_test.cc LIBS aerl_run LABELS learning)
