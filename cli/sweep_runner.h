@@ -63,8 +63,6 @@ class SweepRunner {
   [[nodiscard]] const std::vector<std::string>& problems() const { return problems_; }
   /// One line of totals.
   [[nodiscard]] std::string totals() const;
-  /// The options.
-  [[nodiscard]] const SweepOptions& options() const { return options_; }
 
  private:
   std::vector<SweepJob> jobs_;

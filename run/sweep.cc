@@ -169,6 +169,7 @@ JobPlan plan_job(const SweepJob& job, bool force) {
     return {JobAction::conflict, "it holds a run of another configuration (" + difference + "); --force starts it anew"};
   }
   if (status && status->state == RunState::finished) return {JobAction::done, ""};
+  if (status && status->state == RunState::failed) return {JobAction::resume, "it failed: " + status->reason};
   return {JobAction::resume, ""};
 }
 
