@@ -66,7 +66,7 @@ std::vector<std::string> run_arguments(const std::string& algo) {
 
 class ResumeTest : public testing::TempDirTest {
  protected:
-  ChildExit run(std::vector<std::string> args, const fs::path& out, std::vector<std::string> env = {}) {
+  ChildExit run(const std::vector<std::string>& args, const std::vector<std::string>& env = {}) {
     ChildProcess p(AERL_BINARY, args, env, dir_ / "log.txt");
     return p.wait();
   }
@@ -105,16 +105,16 @@ TEST_F(ResumeTest, AKilledRunResumesBitForBitForEveryAlgorithm) {
     std::vector<std::string> into_reference = args, into_killed = args;
     into_reference.insert(into_reference.end(), {"--out", reference.string()});
     into_killed.insert(into_killed.end(), {"--out", killed.string()});
-    ASSERT_EQ(run(into_reference, reference).code, 0) << slurp(dir_ / "log.txt");
+    ASSERT_EQ(run(into_reference).code, 0) << slurp(dir_ / "log.txt");
 
     // Killed after the first evaluation, again after the fourth, then during a snapshot write.
     ChildExit e = kill_after_rows(into_killed, killed, 1, SIGKILL);
     ASSERT_EQ(e.signal, SIGKILL) << algo << " ended before the kill: " << e.text();
     e = kill_after_rows(resume(killed), killed, 4, SIGKILL);
     ASSERT_EQ(e.signal, SIGKILL) << algo << " ended before the second kill: " << e.text();
-    e = run(resume(killed), killed, {"AERL_SNAPSHOT_FAULT=1"});
+    e = run(resume(killed), {"AERL_SNAPSHOT_FAULT=1"});
     ASSERT_EQ(e.signal, SIGKILL) << algo << ": the snapshot fault did not fire: " << e.text() << slurp(dir_ / "log.txt");
-    ASSERT_EQ(run(resume(killed), killed).code, 0) << slurp(dir_ / "log.txt");
+    ASSERT_EQ(run(resume(killed)).code, 0) << slurp(dir_ / "log.txt");
     expect_same_run(reference, killed, algo);
   }
 }
@@ -125,13 +125,13 @@ TEST_F(ResumeTest, SigintStopsBetweenEpisodesWithExitCodeThreeAndResumes) {
   std::vector<std::string> into_reference = args, into_stopped = args;
   into_reference.insert(into_reference.end(), {"--out", reference.string()});
   into_stopped.insert(into_stopped.end(), {"--out", stopped.string()});
-  ASSERT_EQ(run(into_reference, reference).code, 0);
+  ASSERT_EQ(run(into_reference).code, 0);
   const ChildExit e = kill_after_rows(into_stopped, stopped, 2, SIGINT);
   ASSERT_EQ(e.code, 3) << e.text() << slurp(dir_ / "log.txt");
   EXPECT_NE(slurp(stopped / "state.json").find("interrupted"), std::string::npos);
   EXPECT_TRUE(fs::exists(stopped / "snapshot" / "state.bin"));
   EXPECT_NE(slurp(dir_ / "log.txt").find("aerl train --resume " + stopped.string()), std::string::npos);
-  ASSERT_EQ(run(resume(stopped), stopped).code, 0);
+  ASSERT_EQ(run(resume(stopped)).code, 0);
   expect_same_run(reference, stopped, "td3 after SIGINT");
 }
 
@@ -142,12 +142,12 @@ TEST_F(ResumeTest, ARunningRunIsRefusedToASecondProcess) {
   args.insert(args.end(), {"--out", out.string()});
   ChildProcess first(AERL_BINARY, args, {}, dir_ / "first.txt");
   while (!fs::exists(out / "progress.csv")) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  EXPECT_EQ(run(resume(out), out).code, 2);
+  EXPECT_EQ(run(resume(out)).code, 2);
   EXPECT_NE(slurp(dir_ / "log.txt").find("is in use by process " + std::to_string(first.pid())), std::string::npos)
       << slurp(dir_ / "log.txt");
   std::vector<std::string> again = args;
   again.push_back("--force");
-  EXPECT_EQ(run(again, out).code, 2) << "--force does not take a run from the process running it";
+  EXPECT_EQ(run(again).code, 2) << "--force does not take a run from the process running it";
 }
 
 TEST_F(ResumeTest, AResumeWithAnotherConfigurationIsRefused) {
@@ -161,7 +161,7 @@ TEST_F(ResumeTest, AResumeWithAnotherConfigurationIsRefused) {
   ASSERT_NE(at, std::string::npos);
   config.replace(at, 13, "batch_size=17");
   std::ofstream(out / "config.json") << config;
-  EXPECT_EQ(run(resume(out), out).code, 2);
+  EXPECT_EQ(run(resume(out)).code, 2);
   const std::string log = slurp(dir_ / "log.txt");
   EXPECT_NE(log.find("written by another run (config batch_size: 16 there, 17 here)"), std::string::npos) << log;
 }
@@ -174,10 +174,10 @@ TEST_F(ResumeTest, ANewRunIsRefusedWhereARunsFilesAreUnlessForced) {
   std::vector<std::string> args = run_arguments("td3");
   args[8] = "300";
   args.insert(args.end(), {"--out", out.string()});
-  EXPECT_EQ(run(args, out).code, 2);
+  EXPECT_EQ(run(args).code, 2);
   EXPECT_NE(slurp(dir_ / "log.txt").find("holds a run's files (best.ckpt)"), std::string::npos) << slurp(dir_ / "log.txt");
   args.push_back("--force");
-  EXPECT_EQ(run(args, out).code, 0) << slurp(dir_ / "log.txt");
+  EXPECT_EQ(run(args).code, 0) << slurp(dir_ / "log.txt");
   EXPECT_EQ(slurp(out / "notes.txt"), "mine") << "--force deletes only a run's files";
 }
 

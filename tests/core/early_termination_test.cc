@@ -219,7 +219,9 @@ TEST(EvaluationOrderTest, EvaluationsOnThreadsMatchThemOneAfterAnother) {
   EXPECT_LT(stopped, kCount - 5) << "and let others finish";
   for (int t = 1; t <= 60; ++t) {
     ASSERT_EQ(alone.avg.count(t), threaded.avg.count(t)) << t;
-    if (alone.avg.has(t)) EXPECT_EQ(std::bit_cast<std::uint64_t>(alone.avg.at(t)), std::bit_cast<std::uint64_t>(threaded.avg.at(t))) << t;
+    if (alone.avg.has(t)) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(alone.avg.at(t)), std::bit_cast<std::uint64_t>(threaded.avg.at(t))) << t;
+    }
   }
 }
 
