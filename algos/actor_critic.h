@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "algos/config_fields.h"
@@ -39,6 +40,13 @@ struct ActorCriticConfig {
   ConfigFields fields();
 };
 
+/// Thrown by ActorCritic::update() when a gradient step left a network with a parameter that is
+/// not finite (a learning rate too large, say): no later action or loss could be trusted.
+class LearnerDiverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Actor, critics, their targets and optimisers, and the update steps DDPG and TD3 share.
 ///
 /// update() is written once here: it samples a minibatch, counts the update and computes the
@@ -56,7 +64,8 @@ class ActorCritic {
   /// One gradient step on a minibatch sampled from `buffer`.
   void update(const ReplayBuffer& buffer);
   /// One gradient step on the given minibatch (what update(buffer) does after sampling): the
-  /// same step on the same batch as a reference implementation's, for comparison.
+  /// same step on the same batch as a reference implementation's, for comparison. Throws
+  /// LearnerDiverged, naming the network and the update, when it leaves a parameter not finite.
   void update(const TransitionBatch& batch);
 
   /// The actor network.

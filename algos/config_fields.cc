@@ -1,5 +1,6 @@
 #include "algos/config_fields.h"
 
+#include <cmath>
 #include <sstream>
 
 namespace aerl {
@@ -42,9 +43,9 @@ void apply_override(ConfigFields& fields, const std::string& assignment) {
 }
 
 void require_field(bool ok, const char* field, double value, const char* expected) {
-  if (ok) return;
+  if (ok && std::isfinite(value)) return;
   std::ostringstream message;
-  message << field << " is " << value << ", expected " << expected;
+  message << field << " is " << value << ", expected " << (std::isfinite(value) ? "" : "a finite value ") << expected;
   throw std::invalid_argument(message.str());
 }
 

@@ -77,7 +77,8 @@ void set_config_field(ConfigFields& fields, const std::string& key, const YAML::
 /// Applies one `key=value` override (the value is read as YAML: 3, 1e-3, true, [64, 64]).
 void apply_override(ConfigFields& fields, const std::string& assignment);
 
-/// Throws std::invalid_argument "FIELD is VALUE, expected EXPECTED" unless `ok`: the one form of
+/// Throws std::invalid_argument "FIELD is VALUE, expected EXPECTED" unless `ok` and `value` is
+/// finite (an infinite or NaN value reads "expected a finite value EXPECTED"): the one form of
 /// every config's validate() message.
 void require_field(bool ok, const char* field, double value, const char* expected);
 

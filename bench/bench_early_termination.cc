@@ -35,7 +35,7 @@ struct Task {
 
 void generation(benchmark::State& state, const Task* task, bool early_termination) {
   auto env = task->entry->make();
-  const aerl::Mlp trained = aerl::load_checkpoint(task->policy);
+  const aerl::Mlp trained = aerl::load_checkpoint(task->policy).net;
   aerl::Mlp child(trained.spec());
   const aerl::EarlyTerminationRule rule{early_termination, task->min_steps};
   aerl::StepAverage avg;

@@ -12,6 +12,7 @@ add_executable(aerl
   compare_command.cc
   describe_command.cc
   envs_command.cc
+  number_checks.cc
   action_replay.cc
   progress_output.cc
   report_command.cc

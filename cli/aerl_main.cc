@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/number_checks.h"
 #include "cli/version.h"
 #include "core/compute.h"
 
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
   app.add_option_function<int>("--threads", [](const int& n) { aerl::set_threads(n); },
                                "Threads for BLAS products and population evaluations (default: all " +
                                    std::to_string(aerl::available_cores()) + " cores; results do not depend on it)")
-      ->check(CLI::PositiveNumber);
+      ->check(aerl::cli::at_least_one());
   aerl::cli::add_envs_command(app);
   aerl::cli::add_rollout_command(app);
   aerl::cli::add_train_command(app);
@@ -41,6 +42,10 @@ int main(int argc, char** argv) {
       }
     }
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    // A command that ends with its own exit code (e.g. 130 after a signal) and message.
+    std::cerr << e.what() << '\n';
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     std::cerr << "aerl: " << e.what() << " (see aerl --help)\n";

@@ -1,6 +1,9 @@
 // `aerl rollout`: runs K episodes of a policy (seeds N, N+1, ...) and summarises their returns.
 
+#include <atomic>
+#include <cstdint>
 #include <iomanip>
+#include <limits>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -8,9 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "cli/commands.h"
-#include "cli/policy_factory.h"
 #include "cli/action_replay.h"
+#include "cli/commands.h"
+#include "cli/number_checks.h"
+#include "cli/policy_factory.h"
+#include "cli/stop_signal.h"
 #include "cli/trace_csv.h"
 #include "core/atomic_file.h"
 #include "core/rollout.h"
@@ -29,6 +34,7 @@ struct RolloutOptions {
   std::string actions;
   std::string draws;
   bool json = false;
+  bool force = false;
 };
 
 std::string ending(const Episode& e) {
@@ -70,23 +76,33 @@ void print_json(const RolloutOptions& options, const std::vector<Episode>& episo
 
 void run(const RolloutOptions& options) {
   const EnvEntry& entry = find_env(options.env);
+  if (options.seed > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(options.episodes - 1)) {
+    throw std::invalid_argument("--seed " + std::to_string(options.seed) + " with --episodes " +
+                                std::to_string(options.episodes) + " runs past the largest seed, 2^64 - 1");
+  }
   auto env = entry.make();
   std::unique_ptr<Policy> policy =
-      options.actions.empty() ? make_policy(options.policy, entry)
+      options.actions.empty() ? make_policy(options.policy, entry, options.force)
                               : std::make_unique<ActionReplay>(options.actions, env->spec().action_space.size());
   std::optional<TraceCsv> trace;
   if (!options.trace.empty()) {
     trace.emplace(options.trace, env->spec().observation_space.size(),
                   env->spec().action_space.size());
   }
+  // A signal during a traced rollout ends it between two steps, so that the trace's temporary
+  // file is removed.
+  const std::atomic<bool>* stop = trace ? &install_stop_handlers() : nullptr;
 
   std::vector<Episode> episodes;
   nlohmann::ordered_json draws = nlohmann::ordered_json::array();
   for (int k = 0; k < options.episodes; ++k) {
     StepObserver observer;
     if (trace) {
-      observer = [&trace, k](int t, std::span<const float> obs, std::span<const float> action,
-                             const StepResult& result) { trace->write(k, t, obs, action, result); };
+      observer = [&trace, stop, k](int t, std::span<const float> obs, std::span<const float> action,
+                                   const StepResult& result) {
+        if (stop->load()) throw CLI::RuntimeError("aerl: rollout interrupted; no trace written", 130);
+        trace->write(k, t, obs, action, result);
+      };
     }
     episodes.push_back(run_episode(*env, *policy, options.seed + k, observer));
     draws.push_back({{"seed", options.seed + k}, {"draws", env->reset_draws()}});
@@ -103,9 +119,10 @@ void add_rollout_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("rollout", "Run a policy for some episodes and summarise them");
   cmd->add_option("--env", options->env, "Environment id (see `aerl envs`)")->required();
   cmd->add_option("--seed", options->seed, "Seed of the first episode; episode k uses seed+k")
+      ->check(seed_range())
       ->capture_default_str();
   cmd->add_option("--episodes", options->episodes, "Number of episodes")
-      ->check(CLI::PositiveNumber)
+      ->check(at_least_one())
       ->capture_default_str();
   cmd->add_option("--policy", options->policy, "zero, random, heuristic or the path of a policy checkpoint")->capture_default_str();
   cmd->add_option("--trace", options->trace,
@@ -116,6 +133,7 @@ void add_rollout_command(CLI::App& app) {
   cmd->add_option("--draws", options->draws,
                   "Write each episode's draws (the reset's, then its steps'; the reference's order and units) as a JSON array");
   cmd->add_flag("--json", options->json, "Print exactly one JSON object instead of the table");
+  cmd->add_flag("--force", options->force, "Use a checkpoint recorded for another environment");
   cmd->callback([options] { run(*options); });
 }
 

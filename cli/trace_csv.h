@@ -17,7 +17,8 @@ namespace aerl::cli {
 /// left half-written; a writer destroyed without commit() removes its temporary file.
 class TraceCsv {
  public:
-  /// Opens the temporary file and writes the header; throws std::runtime_error if it cannot.
+  /// Opens the temporary file and writes the header. Throws std::invalid_argument when `path` is
+  /// a directory or its directory does not exist, std::runtime_error when it cannot be written.
   TraceCsv(std::filesystem::path path, std::size_t observation_size, std::size_t action_size);
   ~TraceCsv();
   TraceCsv(const TraceCsv&) = delete;

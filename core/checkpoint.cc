@@ -17,7 +17,9 @@ namespace {
 static_assert(std::endian::native == std::endian::little, "checkpoints are little-endian");
 
 constexpr char kMagic[8] = {'A', 'E', 'R', 'L', 'M', 'L', 'P', '\0'};
-constexpr std::uint32_t kVersion = 1;
+// Version 2 records the env id; version 1 files (without it) still load.
+constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kMaxEnvIdLength = 256;
 // Larger widths or depths are taken as a corrupted header, not a network.
 constexpr std::uint32_t kMaxSizes = 64;
 constexpr std::uint32_t kMaxWidth = 1 << 20;
@@ -39,7 +41,7 @@ void put(std::vector<unsigned char>& out, T value) {
 // Reads fixed-size fields from a byte buffer, failing with the file's name when it runs out.
 class Reader {
  public:
-  Reader(const std::vector<unsigned char>& bytes, const std::string& name) : bytes_(bytes), name_(name) {}
+  Reader(std::span<const unsigned char> bytes, const std::string& name) : bytes_(bytes), name_(name) {}
   template <class T>
   T get(const char* field) {
     if (pos_ + sizeof(T) > bytes_.size()) {
@@ -54,15 +56,17 @@ class Reader {
   [[nodiscard]] std::size_t position() const { return pos_; }
 
  private:
-  const std::vector<unsigned char>& bytes_;
+  std::span<const unsigned char> bytes_;
   const std::string& name_;
   std::size_t pos_ = 0;
 };
 
-std::vector<unsigned char> header_bytes(const Mlp& net) {
+std::vector<unsigned char> header_bytes(const Mlp& net, const std::string& env_id) {
   std::vector<unsigned char> out(kMagic, kMagic + sizeof kMagic);
   const MlpSpec& spec = net.spec();
   put<std::uint32_t>(out, kVersion);
+  put<std::uint32_t>(out, static_cast<std::uint32_t>(env_id.size()));
+  out.insert(out.end(), env_id.begin(), env_id.end());
   put<std::uint32_t>(out, static_cast<std::uint32_t>(spec.sizes.size()));
   for (int s : spec.sizes) put<std::uint32_t>(out, static_cast<std::uint32_t>(s));
   put<std::uint8_t>(out, static_cast<std::uint8_t>(spec.hidden));
@@ -75,8 +79,9 @@ std::vector<unsigned char> header_bytes(const Mlp& net) {
 
 }  // namespace
 
-void save_checkpoint(const std::filesystem::path& path, const Mlp& net) {
-  std::vector<unsigned char> bytes = header_bytes(net);
+void save_checkpoint(const std::filesystem::path& path, const Mlp& net, const std::string& env_id) {
+  if (env_id.size() > kMaxEnvIdLength) throw std::runtime_error("env id '" + env_id + "' is too long for a checkpoint");
+  std::vector<unsigned char> bytes = header_bytes(net, env_id);
   const auto params = net.parameters();
   const auto* p = reinterpret_cast<const unsigned char*>(params.data());
   const std::size_t param_bytes = params.size() * sizeof(float);
@@ -86,12 +91,16 @@ void save_checkpoint(const std::filesystem::path& path, const Mlp& net) {
   write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
-Mlp load_checkpoint(const std::filesystem::path& path) {
+Checkpoint load_checkpoint(const std::filesystem::path& path) {
   const std::string name = path.string();
+  if (!std::filesystem::exists(path)) throw std::runtime_error("checkpoint file '" + name + "' not found");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open checkpoint '" + name + "'");
+  if (!in || std::filesystem::is_directory(path)) throw std::runtime_error("cannot read checkpoint '" + name + "'");
   const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_checkpoint(bytes, name);
+}
 
+Checkpoint parse_checkpoint(std::span<const unsigned char> bytes, const std::string& name) {
   Reader r(bytes, name);
   char magic[8];
   for (char& c : magic) c = static_cast<char>(r.get<std::uint8_t>("magic"));
@@ -99,9 +108,18 @@ Mlp load_checkpoint(const std::filesystem::path& path) {
     throw std::runtime_error("'" + name + "' is not an AERL checkpoint (bad magic)");
   }
   const auto version = r.get<std::uint32_t>("version");
-  if (version != kVersion) {
+  if (version != 1 && version != kVersion) {
     throw std::runtime_error("checkpoint '" + name + "' has version " + std::to_string(version) +
-                             ", this build reads version " + std::to_string(kVersion));
+                             ", this build reads versions 1 to " + std::to_string(kVersion));
+  }
+  std::string env_id;
+  if (version >= 2) {
+    const auto length = r.get<std::uint32_t>("env id length");
+    if (length > kMaxEnvIdLength) {
+      throw std::runtime_error("checkpoint '" + name + "' has an env id of " + std::to_string(length) +
+                               " bytes, expected at most " + std::to_string(kMaxEnvIdLength));
+    }
+    for (std::uint32_t i = 0; i < length; ++i) env_id += static_cast<char>(r.get<std::uint8_t>("env id"));
   }
   const auto n = r.get<std::uint32_t>("layer count");
   if (n < 2 || n > kMaxSizes) {
@@ -128,12 +146,11 @@ Mlp load_checkpoint(const std::filesystem::path& path) {
   spec.hidden = static_cast<Activation>(hidden);
   spec.output = static_cast<OutputActivation>(output);
   spec.layer_norm = norm == 1;
-  Mlp net(spec);
 
   const auto count = r.get<std::uint64_t>("parameter count");
-  if (count != net.parameter_count()) {
+  if (count != spec.parameter_count()) {
     throw std::runtime_error("checkpoint '" + name + "' declares " + std::to_string(count) +
-                             " parameters, its layer shape has " + std::to_string(net.parameter_count()));
+                             " parameters, its layer shape has " + std::to_string(spec.parameter_count()));
   }
   const std::size_t header_end = r.position();
   const auto checksum = r.get<std::uint64_t>("checksum");
@@ -148,8 +165,9 @@ Mlp load_checkpoint(const std::filesystem::path& path) {
   if (fnv1a(p, param_bytes, fnv1a(bytes.data(), header_end)) != checksum) {
     throw std::runtime_error("checkpoint '" + name + "' is corrupted (checksum mismatch)");
   }
+  Mlp net(spec);
   std::memcpy(net.parameters().data(), p, param_bytes);
-  return net;
+  return {std::move(net), std::move(env_id)};
 }
 
 }  // namespace aerl

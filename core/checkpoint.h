@@ -3,7 +3,9 @@
 ///
 /// Layout (little-endian):
 ///   magic    8 bytes  "AERLMLP\0"
-///   version  u32      1
+///   version  u32      2 (version 1, read too, has no env id)
+///   idlen    u32      length of the env id (version 2 only; at most 256)
+///   id       idlen bytes  the id of the environment the network was trained on (version 2 only)
 ///   n        u32      number of layer widths (input, hidden..., output)
 ///   sizes    n × u32  the widths
 ///   hidden   u8       Activation (0 relu, 1 tanh, 2 elu, 3 leaky_relu)
@@ -16,17 +18,31 @@
 /// Nothing may follow the parameters.
 
 #include <filesystem>
+#include <span>
+#include <string>
 
 #include "core/mlp.h"
 
 namespace aerl {
 
-/// Writes `net` to `path` through a temporary file in the same directory renamed onto `path`, so
-/// that `path` is never half-written. Throws std::runtime_error naming the file on failure.
-void save_checkpoint(const std::filesystem::path& path, const Mlp& net);
+/// A checkpoint read back: the network and the environment it was trained on.
+struct Checkpoint {
+  Mlp net;             ///< The network.
+  std::string env_id;  ///< The env id it records (empty for a version-1 file, which has none).
+};
 
-/// Reads and validates a checkpoint. Throws std::runtime_error naming the file and the problem
-/// (missing, not a checkpoint, unsupported version, bad shape, truncated, corrupted, trailing data).
-Mlp load_checkpoint(const std::filesystem::path& path);
+/// Writes `net`, trained on environment `env_id`, to `path` through a temporary file in the same
+/// directory renamed onto `path`, so that `path` is never half-written. Throws std::runtime_error
+/// naming the file on failure.
+void save_checkpoint(const std::filesystem::path& path, const Mlp& net, const std::string& env_id);
+
+/// Reads and validates a checkpoint file. Throws std::runtime_error naming the file and the
+/// problem (not found, not a checkpoint, unsupported version, bad shape, truncated, corrupted,
+/// trailing data).
+Checkpoint load_checkpoint(const std::filesystem::path& path);
+
+/// Validates and decodes the bytes of a checkpoint; `name` names it in messages. Throws
+/// std::runtime_error as load_checkpoint() does.
+Checkpoint parse_checkpoint(std::span<const unsigned char> bytes, const std::string& name);
 
 }  // namespace aerl

@@ -80,6 +80,16 @@ void MlpSpec::validate() const {
   }
 }
 
+std::size_t MlpSpec::parameter_count() const {
+  std::size_t n = 0;
+  for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
+    const std::size_t in = sizes[l], out = sizes[l + 1];
+    // Weights and biases, and a gain and a shift per unit of a normed hidden layer.
+    n += in * out + out + (layer_norm && l + 2 < sizes.size() ? 2 * out : 0);
+  }
+  return n;
+}
+
 Mlp::Mlp(MlpSpec spec) : spec_(std::move(spec)) {
   spec_.validate();
   use_one_blas_thread();

@@ -36,6 +36,8 @@ struct MlpSpec {
   bool layer_norm = false;  ///< Layer norm between each hidden layer's affine map and activation.
   /// Throws std::invalid_argument naming the field unless there are ≥ 2 sizes, all ≥ 1.
   void validate() const;
+  /// The number of parameters a network of this shape holds (computed without allocating).
+  [[nodiscard]] std::size_t parameter_count() const;
   /// Whether two specs describe the same parameter layout and function.
   bool operator==(const MlpSpec&) const = default;
 };

@@ -20,6 +20,7 @@ add_library(aerl_run
   bootstrap.cc
   experiment.cc
   learning_curves.cc
+  memory_estimate.cc
   order_stats.cc
   plot_script.cc
   published_scores.cc

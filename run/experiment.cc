@@ -12,6 +12,7 @@
 #include "algos/td3.h"
 #include "core/data_dir.h"
 #include "envs/registry.h"
+#include "run/memory_estimate.h"
 
 namespace aerl {
 namespace {
@@ -36,7 +37,9 @@ struct Configs {
     }
     fields = concat(std::move(fields), trainer.fields());
     const std::filesystem::path presets = spec.presets.empty() ? data_path("presets") : spec.presets;
-    apply_preset(presets / (spec.algo + ".yml"), spec.env, fields);
+    std::vector<std::string> env_ids;
+    for (const EnvEntry& entry : env_entries()) env_ids.push_back(entry.id);
+    apply_preset(presets / (spec.algo + ".yml"), spec.env, env_ids, fields);
     if (spec.steps > 0) trainer.steps = spec.steps;
     if (spec.eval_every > 0) trainer.eval_every = spec.eval_every;
     for (const std::string& assignment : spec.overrides) apply_override(fields, assignment);
@@ -56,6 +59,7 @@ Experiment build(const ExperimentSpec& spec) {
   Experiment e{.spec = spec, .env = entry.make(), .eval_env = entry.make(), .trainer = configs.trainer, .config = configs.json};
   const int obs = static_cast<int>(e.env->spec().observation_space.size());
   const int act = static_cast<int>(e.env->spec().action_space.size());
+  require_memory(estimate_memory(e.config, obs, act), e.config, physical_memory());
   auto learner = std::make_unique<Learner>(obs, act, configs.learner, Rng(spec.seed, kLearnerStream));
   const Rng rng(spec.seed, kTrainingStream);
   if constexpr (std::is_same_v<AlgorithmConfig, std::monostate>) {

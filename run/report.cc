@@ -1,6 +1,7 @@
 #include "run/report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <map>
@@ -97,9 +98,20 @@ std::string budget_text(long steps) {
 
 std::vector<RunRecord> collect_runs(const std::vector<fs::path>& paths) {
   std::vector<RunRecord> runs;
+  std::vector<fs::path> seen;  // the canonical path of each run read
+  auto add = [&](const fs::path& dir) {
+    const fs::path canonical = fs::weakly_canonical(dir);
+    const auto same = std::find(seen.begin(), seen.end(), canonical);
+    if (same != seen.end()) {
+      throw std::invalid_argument("run '" + dir.string() + "' is given twice (also as '" +
+                                  runs[same - seen.begin()].dir.string() + "'); a report counts each run once");
+    }
+    seen.push_back(canonical);
+    runs.push_back(read_run(dir));
+  };
   for (const fs::path& p : paths) {
     if (holds_run(p)) {
-      runs.push_back(read_run(p));
+      add(p);
       continue;
     }
     if (!fs::is_directory(p)) throw std::runtime_error("'" + p.string() + "' is neither a run directory nor a directory of runs");
@@ -109,7 +121,7 @@ std::vector<RunRecord> collect_runs(const std::vector<fs::path>& paths) {
     }
     if (dirs.empty()) throw std::runtime_error("'" + p.string() + "' holds no run (no */progress.csv)");
     std::sort(dirs.begin(), dirs.end());
-    for (const fs::path& d : dirs) runs.push_back(read_run(d));
+    for (const fs::path& d : dirs) add(d);
   }
   return runs;
 }
@@ -121,6 +133,12 @@ std::vector<ReportRow> group_runs(const std::vector<RunRecord>& runs) {
   std::vector<ReportRow> rows;
   for (auto& [key, members] : groups) {
     std::stable_sort(members.begin(), members.end(), [](auto* a, auto* b) { return a->seed < b->seed; });
+    const auto twin = std::adjacent_find(members.begin(), members.end(), [](auto* a, auto* b) { return a->seed == b->seed; });
+    if (twin != members.end()) {
+      throw std::invalid_argument("runs '" + (*twin)->dir.string() + "' and '" + (*(twin + 1))->dir.string() + "' are both seed " +
+                                  std::to_string((*twin)->seed) + " of " + std::get<1>(key) + " on " + std::get<0>(key) +
+                                  " at " + budget_text(std::get<2>(key)) + "; a report counts each seed once");
+    }
     rows.push_back(make_row(members));
     rows.back().label = std::get<1>(key);
   }
@@ -135,6 +153,7 @@ TextTable runs_table(const std::vector<ReportRow>& rows) {
     std::string by_seed, sigma;
     for (const SeedResult& s : row.seeds) {
       by_seed += format("%ss%llu %.1f", by_seed.empty() ? "" : ", ", static_cast<unsigned long long>(s.seed), s.final_eval);
+      if (!std::isfinite(s.final_eval)) by_seed += " (not a number: the run's score is unusable)";
       if (s.steps < row.budget) by_seed += " (at " + budget_text(s.steps) + ", unfinished)";
       if (s.steps > row.budget) by_seed += " (at " + budget_text(s.steps) + ", past the budget)";
       if (s.sigma) {

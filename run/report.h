@@ -20,7 +20,7 @@ std::string budget_text(long steps);
 
 /// Every run under `paths`: each is a run directory or a directory of run directories (those
 /// read in name order). Throws std::runtime_error naming a path that is neither, or a run that
-/// cannot be read.
+/// cannot be read; std::invalid_argument naming a run reached twice.
 std::vector<RunRecord> collect_runs(const std::vector<std::filesystem::path>& paths);
 
 /// σ over one run's generations.
@@ -61,11 +61,11 @@ struct ReportRow {
 };
 
 /// The rows of `runs`, ordered by environment, label and budget; each row points to its runs in
-/// `runs`.
+/// `runs`. Throws std::invalid_argument naming two runs of one row with the same seed.
 std::vector<ReportRow> group_runs(const std::vector<RunRecord>& runs);
 
-/// The rows as a table: env, algorithm, budget, each seed's final evaluation (flagged when its
-/// steps are short of or past the budget), mean ± std, best evaluation, wall-clock, population
+/// The rows as a table: env, algorithm, budget, each seed's final evaluation (flagged when it is
+/// not a number, or its steps are short of or past the budget), mean ± std, best evaluation, wall-clock, population
 /// steps saved and each seed's σ path.
 TextTable runs_table(const std::vector<ReportRow>& rows);
 

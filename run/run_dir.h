@@ -47,8 +47,8 @@ class RunDir {
   void start_generations();
   /// Appends one row of sigma.csv per generation.
   void append_generations(const std::vector<GenerationRecord>& generations);
-  /// Writes last.ckpt, and best.ckpt too when `best`.
-  void save_checkpoints(const Mlp& actor, bool best) const;
+  /// Writes last.ckpt, and best.ckpt too when `best`, recording `env_id`.
+  void save_checkpoints(const Mlp& actor, const std::string& env_id, bool best) const;
 
  private:
   RunLog log_;

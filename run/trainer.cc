@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "algos/actor_critic.h"
 #include "core/mlp_policy.h"
 #include "core/rollout.h"
 
@@ -69,6 +70,7 @@ TrainResult Trainer::run(const std::atomic<bool>& stop, ProgressOutput progress)
     const MeanStd stats = return_stats(episodes);
     result.final_eval_mean = stats.mean;
     result.final_eval_std = stats.std;
+    ++result.evaluations;
     const double wall = elapsed();
     dir_.append_progress({result.steps, algorithm_.episodes(), wall, result.steps / std::max(wall, 1e-9), stats.mean,
                           stats.std},
@@ -78,7 +80,7 @@ TrainResult Trainer::run(const std::atomic<bool>& stop, ProgressOutput progress)
       has_best = true;
       result.best_eval_mean = stats.mean;
     }
-    dir_.save_checkpoints(algorithm_.evaluation_actor(), best);
+    dir_.save_checkpoints(algorithm_.evaluation_actor(), spec.id, best);
     if (progress == ProgressOutput::lines) {
       const double fps = result.steps / std::max(wall, 1e-9);
       std::fprintf(stderr, "%s: %ld/%ld steps, %.0f steps/s, eval %.1f, ETA %s\n", run_id.c_str(), result.steps,
@@ -90,7 +92,13 @@ TrainResult Trainer::run(const std::atomic<bool>& stop, ProgressOutput progress)
   double last_print = -1.0;
   long evaluated_at = -1;
   while (result.steps < config_.steps && !stop.load()) {
-    result.steps += algorithm_.iterate(config_.steps - result.steps);
+    try {
+      result.steps += algorithm_.iterate(config_.steps - result.steps);
+    } catch (const LearnerDiverged& e) {
+      const StepAccount taken = algorithm_.step_account();
+      result.diverged = "learner diverged at step " + std::to_string(taken.rl_steps + taken.pop_steps) + ": " + e.what();
+      break;
+    }
     if (generations_) dir_.append_generations(algorithm_.take_generations());
     if (result.steps >= next_eval) {
       evaluate();
@@ -107,8 +115,8 @@ TrainResult Trainer::run(const std::atomic<bool>& stop, ProgressOutput progress)
                    eta(fps).c_str());
     }
   }
-  result.interrupted = result.steps < config_.steps;
-  if (evaluated_at != result.steps) evaluate();
+  result.interrupted = result.steps < config_.steps && result.diverged.empty();
+  if (evaluated_at != result.steps && result.diverged.empty()) evaluate();
   if (progress == ProgressOutput::terminal) std::fprintf(stderr, "\n");
   result.episodes = algorithm_.episodes();
   result.wall_s = elapsed();

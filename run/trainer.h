@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <string>
 
 #include "algos/algorithm.h"
 #include "algos/config_fields.h"
@@ -42,6 +43,10 @@ struct TrainResult {
   double final_eval_std = 0;   ///< Its standard deviation.
   double best_eval_mean = 0;   ///< Best evaluation mean (whose actor is best.ckpt).
   bool interrupted = false;    ///< Stopped by a signal before the budget was spent.
+  int evaluations = 0;         ///< Evaluations made (rows of progress.csv).
+  /// "learner diverged at step N: …" when the learner's parameters stopped being finite (the run
+  /// then ends there, its files holding the evaluations before it); empty otherwise.
+  std::string diverged;
 };
 
 /// Runs an Algorithm for a step budget. Every `eval_every` steps it evaluates the algorithm's

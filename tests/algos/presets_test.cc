@@ -16,6 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
+const std::vector<std::string> kEnvIds = {"Pendulum-v1", "MountainCarContinuous-v0"};
+
 class PresetsTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -27,7 +29,7 @@ class PresetsTest : public ::testing::Test {
   void write(const std::string& text) { std::ofstream(file_) << text; }
   void expect_error(const std::string& env, const std::string& needle) {
     try {
-      apply_preset(file_, env, fields_);
+      apply_preset(file_, env, kEnvIds, fields_);
       FAIL() << "accepted; expected: " << needle;
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
@@ -42,7 +44,7 @@ class PresetsTest : public ::testing::Test {
 
 TEST_F(PresetsTest, DefaultsThenEnvOverrides) {
   write("defaults:\n  batch_size: 100\n  tau: 0.01\n  eval_every: 777\nenvs:\n  Pendulum-v1:\n    tau: 0.02\n    actor_hidden: [64, 32]\n");
-  apply_preset(file_, "Pendulum-v1", fields_);
+  apply_preset(file_, "Pendulum-v1", kEnvIds, fields_);
   EXPECT_EQ(config_.base.batch_size, 100);
   EXPECT_FLOAT_EQ(config_.base.tau, 0.02f);
   EXPECT_EQ(config_.base.actor_hidden, (std::vector<int>{64, 32}));
@@ -50,7 +52,7 @@ TEST_F(PresetsTest, DefaultsThenEnvOverrides) {
   Td3Config other;
   ConfigFields other_fields = other.fields();
   write("defaults:\n  tau: 0.01\nenvs:\n  Pendulum-v1:\n    tau: 0.02\n");
-  apply_preset(file_, "MountainCarContinuous-v0", other_fields);
+  apply_preset(file_, "MountainCarContinuous-v0", kEnvIds, other_fields);
   EXPECT_FLOAT_EQ(other.base.tau, 0.01f);
 }
 
@@ -75,6 +77,29 @@ TEST_F(PresetsTest, UnknownSectionAndMalformedYaml) {
   expect_error("Pendulum-v1", "line");
   fs::remove(file_);
   expect_error("Pendulum-v1", "not found");
+}
+
+TEST_F(PresetsTest, EnvKeyThatIsNoEnvIdIsNamedWithTheKnownIds) {
+  write("defaults:\n  tau: 0.01\nenvs:\n  Pendulm-v1:\n    tau: 0.02\n");
+  expect_error("Pendulum-v1", "line 4: 'Pendulm-v1' under envs is no env id; known ids: Pendulum-v1, MountainCarContinuous-v0");
+  expect_error("MountainCarContinuous-v0", "Pendulm-v1");
+}
+
+TEST_F(PresetsTest, DuplicateKeysAreRefusedNamingBothLines) {
+  write("defaults:\n  tau: 0.01\n  gamma: 0.9\n  tau: 0.02\n");
+  expect_error("Pendulum-v1", "defaults: key 'tau' appears twice (lines 2 and 4)");
+  write("envs:\n  Pendulum-v1:\n    tau: 0.01\n  Pendulum-v1:\n    tau: 0.02\n");
+  expect_error("Pendulum-v1", "envs: key 'Pendulum-v1' appears twice (lines 2 and 4)");
+  write("defaults:\n  tau: 0.01\ndefaults:\n  tau: 0.02\n");
+  expect_error("Pendulum-v1", "key 'defaults' appears twice (lines 1 and 3)");
+}
+
+TEST_F(PresetsTest, BaseChainThatLoopsIsRefused) {
+  const fs::path other = file_.parent_path() / ("aerl_preset_loop_" + file_.stem().string() + ".yml");
+  std::ofstream(other) << "base: " << file_.stem().string() << "\n";
+  write("base: " + other.stem().string() + "\n");
+  expect_error("Pendulum-v1", "leads back to");
+  fs::remove(other);
 }
 
 TEST_F(PresetsTest, SetOverridesAnyFieldAndRefusesBadOnes) {

@@ -22,7 +22,7 @@ class CheckpointTest : public ::testing::Test {
     path_ = dir_ / "net.ckpt";
     Rng rng(5);
     net_.init(rng, 0.1f);
-    save_checkpoint(path_, net_);
+    save_checkpoint(path_, net_, kEnvId);
     bytes_ = read(path_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -45,16 +45,21 @@ class CheckpointTest : public ::testing::Test {
     }
   }
 
+  static constexpr const char* kEnvId = "Pendulum-v1";
   fs::path dir_, path_;
   Mlp net_{MlpSpec{{4, 8, 8, 2}, Activation::elu, OutputActivation::tanh, true}};
   std::vector<char> bytes_;
 };
 
-// Header offsets: magic 0, version 8, n 12, sizes 16.., then 4 bytes of flags, count, checksum.
-constexpr std::size_t kVersionAt = 8, kFirstWidthAt = 16, kFlagsAt = 16 + 4 * 4;
+// Header offsets: magic 0, version 8, env id length 12, env id 16.., n, sizes.., then 4 bytes of
+// flags, count, checksum.
+constexpr std::size_t kVersionAt = 8, kIdLengthAt = 12, kCountAt = 16 + 11, kFirstWidthAt = kCountAt + 4,
+                      kFlagsAt = kFirstWidthAt + 4 * 4;
 
-TEST_F(CheckpointTest, RoundTripKeepsShapeAndEveryParameter) {
-  const Mlp loaded = load_checkpoint(path_);
+TEST_F(CheckpointTest, RoundTripKeepsShapeEnvIdAndEveryParameter) {
+  const Checkpoint checkpoint = load_checkpoint(path_);
+  const Mlp& loaded = checkpoint.net;
+  EXPECT_EQ(checkpoint.env_id, kEnvId);
   EXPECT_EQ(loaded.spec(), net_.spec());
   EXPECT_TRUE(std::equal(loaded.parameters().begin(), loaded.parameters().end(), net_.parameters().begin()));
   EXPECT_EQ(bytes_.size(), kFlagsAt + 4 + 8 + 8 + net_.parameter_count() * 4);
@@ -65,7 +70,24 @@ TEST_F(CheckpointTest, RoundTripKeepsShapeAndEveryParameter) {
 
 TEST_F(CheckpointTest, MissingFile) {
   fs::remove(path_);
-  expect_error("cannot open");
+  expect_error("not found");
+}
+
+// Version 1 (no env id), as the shipped policies are written, still loads.
+TEST_F(CheckpointTest, VersionOneFilesStillLoad) {
+  for (const char* env : {"BipedalWalker-v3", "HalfCheetahBulletEnv-v0", "LunarLanderContinuous-v3"}) {
+    const fs::path shipped = fs::path(AERL_DEFAULT_DATA_DIR) / "policies" / (std::string(env) + ".ckpt");
+    ASSERT_EQ(read(shipped)[kVersionAt], 1) << shipped;
+    const Checkpoint checkpoint = load_checkpoint(shipped);
+    EXPECT_EQ(checkpoint.env_id, "");
+    EXPECT_GT(checkpoint.net.parameter_count(), 0u);
+  }
+}
+
+TEST_F(CheckpointTest, OverlongEnvId) {
+  bytes_[kIdLengthAt + 1] = 1;  // 267 bytes
+  write(bytes_);
+  expect_error("env id of 267 bytes");
 }
 
 TEST_F(CheckpointTest, BadMagic) {
@@ -120,7 +142,7 @@ TEST_F(CheckpointTest, FlippedParameterBitIsCorruption) {
 }
 
 TEST_F(CheckpointTest, UnwritableDirectory) {
-  EXPECT_THROW(save_checkpoint(dir_ / "missing" / "net.ckpt", net_), std::runtime_error);
+  EXPECT_THROW(save_checkpoint(dir_ / "missing" / "net.ckpt", net_, kEnvId), std::runtime_error);
 }
 
 }  // namespace

@@ -39,7 +39,7 @@ TEST_F(RunDirTest, WhatIsWrittenIsReadBack) {
   dir.append_progress({150, 3, 1.5, 100.0, -700.0, 10.0}, values);
   dir.append_progress({300, 6, 3.0, 100.0, -400.0, 20.0}, values);
   Mlp actor({{3, 4, 1}});
-  dir.save_checkpoints(actor, true);
+  dir.save_checkpoints(actor, "Pendulum-v1", true);
 
   ASSERT_TRUE(holds_run(dir_));
   const RunRecord r = read_run(dir_);
@@ -61,7 +61,7 @@ TEST_F(RunDirTest, WhatIsWrittenIsReadBack) {
   EXPECT_FALSE(r.generations[0].increase.has_value());
   EXPECT_EQ(r.generations[1].increase, true);
   EXPECT_EQ(r.generations[1].strength.lower, 0.1);
-  EXPECT_EQ(load_checkpoint(dir_ / "best.ckpt").spec(), actor.spec());
+  EXPECT_EQ(load_checkpoint(dir_ / "best.ckpt").net.spec(), actor.spec());
   EXPECT_TRUE(fs::exists(dir_ / "last.ckpt"));
 }
 

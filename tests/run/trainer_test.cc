@@ -76,7 +76,7 @@ TEST_F(TrainerTest, EvaluatesEveryEStepsAndWritesCompleteFiles) {
   EXPECT_EQ(rows[0], "steps,episodes,wall_s,fps,eval_mean,eval_std,updates,train_return,unstable_episodes");
   EXPECT_EQ(rows[1].substr(0, 5), "30,3,");
   EXPECT_EQ(rows[4].substr(0, 7), "100,10,");
-  EXPECT_EQ(load_checkpoint(dir_ / "last.ckpt").spec(), algo.evaluation_actor().spec());
+  EXPECT_EQ(load_checkpoint(dir_ / "last.ckpt").net.spec(), algo.evaluation_actor().spec());
   EXPECT_NO_THROW(load_checkpoint(dir_ / "best.ckpt"));
   for (const auto& entry : fs::directory_iterator(dir_)) {
     EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
