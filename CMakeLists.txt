@@ -13,6 +13,13 @@ include(AerlDependencies)
 
 enable_testing()
 
+# A fuzzing build (clang's libFuzzer, a build tree of its own): only what the fuzz targets read.
+if(AERL_FUZZ)
+  add_subdirectory(core)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 add_subdirectory(core)
 add_subdirectory(envs)
 add_subdirectory(algos)
@@ -24,4 +31,9 @@ endif()
 if(NOT AERL_PYTHON_ONLY)
   add_subdirectory(bench)
   add_subdirectory(tests)
+  # `cmake --install build --prefix P`: the programs in P/bin, the data they read in P/share/aerl
+  # (found from the programs' own location; $AERL_DATA_DIR overrides it).
+  include(GNUInstallDirs)
+  install(DIRECTORY data/models data/policies data/presets data/reference data/scripts
+          DESTINATION "${CMAKE_INSTALL_DATADIR}/aerl")
 endif()

@@ -25,3 +25,4 @@ add_executable(aerl
   version.cc
 )
 target_link_libraries(aerl PRIVATE aerl_run aerl_policy_factory CLI11::CLI11 nlohmann_json::nlohmann_json)
+install(TARGETS aerl RUNTIME)

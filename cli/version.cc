@@ -1,6 +1,7 @@
 #include "cli/version.h"
 
 #include "core/compute.h"
+#include "core/data_dir.h"
 #include "run/build_info.h"
 
 namespace aerl::cli {
@@ -12,7 +13,9 @@ std::string version_text() {
   s += "kernels: " + describe(compute_backend()) + "\n";
   s += "threads: " + std::to_string(threads()) + " of " + std::to_string(available_cores()) + " cores\n";
   s += std::string("libraries: Eigen ") + b::kEigen + ", Box2D " + b::kBox2d + ", Bullet " + b::kBullet +
-       ", yaml-cpp " + b::kYamlCpp + ", nlohmann-json " + b::kNlohmannJson + ", CLI11 " + b::kCli11;
+       ", yaml-cpp " + b::kYamlCpp + ", tinyxml2 " + b::kTinyxml2 + ", nlohmann-json " + b::kNlohmannJson + ", CLI11 " +
+       b::kCli11 + "\n";
+  s += "data: " + data_dir().string();
   return s;
 }
 

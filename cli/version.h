@@ -6,7 +6,7 @@
 namespace aerl::cli {
 
 /// The version, git revision, build type, the kernels the products run on and the libraries'
-/// versions, one fact a line.
+/// versions and the data directory in use, one fact a line.
 std::string version_text();
 
 }  // namespace aerl::cli

@@ -26,7 +26,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
 # The program, benchmarks and tests; a build of the Python package alone (AERL_PYTHON_ONLY, as
 # `pip install .` configures it) needs none of them.
-if(NOT AERL_PYTHON_ONLY)
+if(NOT AERL_PYTHON_ONLY AND NOT AERL_FUZZ)
   find_package(CLI11 2.1 REQUIRED)
   find_package(benchmark REQUIRED)
   find_package(GTest REQUIRED)
@@ -51,14 +51,14 @@ add_library(aerl::bullet ALIAS aerl_bullet)
 # functions stay direct and inlinable, as in a non-PIC build (with interposition allowed,
 # bench_envs' HalfCheetah ran about 5% slower).
 # Not in a sanitizer build: an instrumented module cannot load into an uninstrumented interpreter.
-if(NOT AERL_SANITIZE)
+if(NOT AERL_SANITIZE AND NOT AERL_FUZZ)
   find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
 endif()
 if(Python_FOUND)
   find_package(pybind11 2.10 CONFIG QUIET)
 endif()
-if(AERL_SANITIZE)
-  message(STATUS "Python package: not built (sanitizer build)")
+if(AERL_SANITIZE OR AERL_FUZZ)
+  message(STATUS "Python package: not built (sanitizer or fuzzing build)")
 elseif(pybind11_FOUND)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)

@@ -22,5 +22,9 @@ add_library(aerl_core
 )
 target_include_directories(aerl_core PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(aerl_core PUBLIC aerl::linalg)
-# The source tree's data/, where data_dir() looks unless AERL_DATA_DIR says otherwise.
-target_compile_definitions(aerl_core PRIVATE AERL_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# Where data_dir() looks unless AERL_DATA_DIR says otherwise: the data installed beside the program
+# (bin/ → share/aerl/), else the source tree's data/.
+include(GNUInstallDirs)
+file(RELATIVE_PATH AERL_RELATIVE_DATA_DIR "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_DATADIR}/aerl")
+target_compile_definitions(aerl_core PRIVATE AERL_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                                             AERL_RELATIVE_DATA_DIR="${AERL_RELATIVE_DATA_DIR}")

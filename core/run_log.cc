@@ -64,8 +64,15 @@ int CsvTable::column(const std::string& name) const {
 }
 
 CsvTable read_csv_table(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read '" + path.string() + "'");
+  std::ifstream file(path);
+  if (!file || std::filesystem::is_directory(path)) throw std::runtime_error("cannot read '" + path.string() + "'");
+  std::ostringstream text;
+  text << file.rdbuf();
+  return parse_csv_table(text.str(), path.string());
+}
+
+CsvTable parse_csv_table(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
   auto cells = [](const std::string& line) {
     std::vector<std::string> out;
     std::stringstream parts(line);
@@ -75,10 +82,10 @@ CsvTable read_csv_table(const std::filesystem::path& path) {
   };
   CsvTable table;
   std::string line;
-  if (!std::getline(in, line) || line.empty()) throw std::runtime_error("'" + path.string() + "' has no header");
+  if (!std::getline(in, line) || line.empty()) throw std::runtime_error("'" + name + "' has no header");
   table.columns = cells(line);
   for (int number = 2; std::getline(in, line); ++number) {
-    const auto where = [&] { return "'" + path.string() + "' line " + std::to_string(number); };
+    const auto where = [&] { return "'" + name + "' line " + std::to_string(number); };
     const std::vector<std::string> row = cells(line);
     if (row.size() != table.columns.size()) {
       throw std::runtime_error(where() + " has " + std::to_string(row.size()) + " cells, the header " +

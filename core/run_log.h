@@ -58,4 +58,8 @@ struct CsvTable {
 /// when it cannot be read, a row has the wrong number of cells or a cell is not a number.
 CsvTable read_csv_table(const std::filesystem::path& path);
 
+/// Reads the text of such a table; `name` names it in messages. Throws std::runtime_error as
+/// read_csv_table() does.
+CsvTable parse_csv_table(const std::string& text, const std::string& name);
+
 }  // namespace aerl

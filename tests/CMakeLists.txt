@@ -48,7 +48,7 @@ aerl_add_test(core_test
           core/run_log_test.cc core/spaces_test.cc
   LIBS aerl_core LABELS unit)
 # The test reads the build's default data directory.
-target_compile_definitions(core_test PRIVATE AERL_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_compile_definitions(core_test PRIVATE AERL_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 # Apart, because it replaces the global operator new to count allocations.
 aerl_add_test(mlp_test SOURCES core/mlp_test.cc LIBS aerl_core LABELS unit)
 aerl_add_test(envs_test
@@ -68,6 +68,17 @@ aerl_add_test(sparse_reward_test SOURCES algos/sparse_reward_test.cc LIBS aerl_r
 aerl_add_test(cli_test SOURCES cli/cli_test.cc LIBS aerl_core nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(cli_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>")
 add_dependencies(cli_test aerl)
+aerl_add_test(bad_input_test SOURCES cli/bad_input_test.cc LIBS aerl_core LABELS cli)
+target_compile_definitions(bad_input_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>"
+                           AERL_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                           AERL_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
+add_dependencies(bad_input_test aerl)
+# The installed program, run from a temporary prefix with the source tree out of reach.
+add_test(NAME program_install COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/install_test.sh" "${PROJECT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}")
+set_tests_properties(program_install PROPERTIES LABELS cli TIMEOUT 600)
+# The fuzz targets, built in a tree of their own with clang and each run for 10 s on its corpus.
+add_test(NAME fuzz_parsers COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh" "${PROJECT_BINARY_DIR}/fuzz" 10)
+set_tests_properties(fuzz_parsers PROPERTIES LABELS fuzz TIMEOUT 1800)
 aerl_add_test(box2d_test
   SOURCES envs/box2d/bipedal_walker_sim_test.cc envs/box2d/bipedal_walker_test.cc
           envs/box2d/heuristics_test.cc envs/box2d/lunar_lander_sim_test.cc

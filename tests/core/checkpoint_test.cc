@@ -76,7 +76,7 @@ TEST_F(CheckpointTest, MissingFile) {
 // Version 1 (no env id), as the shipped policies are written, still loads.
 TEST_F(CheckpointTest, VersionOneFilesStillLoad) {
   for (const char* env : {"BipedalWalker-v3", "HalfCheetahBulletEnv-v0", "LunarLanderContinuous-v3"}) {
-    const fs::path shipped = fs::path(AERL_DEFAULT_DATA_DIR) / "policies" / (std::string(env) + ".ckpt");
+    const fs::path shipped = fs::path(AERL_SOURCE_DATA_DIR) / "policies" / (std::string(env) + ".ckpt");
     ASSERT_EQ(read(shipped)[kVersionAt], 1) << shipped;
     const Checkpoint checkpoint = load_checkpoint(shipped);
     EXPECT_EQ(checkpoint.env_id, "");

@@ -37,8 +37,8 @@ class DataDirTest : public ::testing::Test {
 };
 
 TEST_F(DataDirTest, DefaultIsTheBuildsDataDirectory) {
-  EXPECT_EQ(data_dir(), std::filesystem::path(AERL_DEFAULT_DATA_DIR));
-  EXPECT_EQ(data_path("presets"), std::filesystem::path(AERL_DEFAULT_DATA_DIR) / "presets");
+  EXPECT_EQ(data_dir(), std::filesystem::path(AERL_SOURCE_DATA_DIR));
+  EXPECT_EQ(data_path("presets"), std::filesystem::path(AERL_SOURCE_DATA_DIR) / "presets");
 }
 
 TEST_F(DataDirTest, SetDefaultReplacesTheBuildsDirectory) {

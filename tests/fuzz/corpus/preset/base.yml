@@ -1,0 +1,3 @@
+base: td3
+defaults:
+  elite_fraction: 0.2

@@ -1,0 +1,3 @@
+defaults:
+  batch_size: 1
+  batch_size: 2

@@ -1,0 +1,1 @@
+actor_hidden=[64, 64]
