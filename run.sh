@@ -25,8 +25,9 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 packages=(build-essential cmake ninja-build libeigen3-dev libbullet-dev libbox2d-dev
           libtinyxml2-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libbenchmark-dev libgtest-dev
           libopenblas-openmp-dev python3-matplotlib python3-dev python3-venv pybind11-dev)
-# What only the tests need besides: the browser of the `browser` label.
-test_packages=(chromium)
+# What only the tests need besides: the browser of the `browser` label, clang with libFuzzer and its
+# OpenMP runtime for the `fuzz` label.
+test_packages=(chromium clang libclang-rt-14-dev libomp-14-dev)
 
 usage() {
   awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "${BASH_SOURCE[0]}"
