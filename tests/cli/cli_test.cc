@@ -240,8 +240,9 @@ TEST_F(CliTest, TrainWritesACompleteRunThatRolloutReplays) {
   EXPECT_EQ(nlohmann::json::parse(replay.out)["episodes"].size(), 2u);
   // A second run into the same directory is refused unless forced.
   expect_usage_error("train --algo td3 --env Pendulum-v1 --steps 10 --out " + out, "--force");
-  // A checkpoint of the wrong shape for the env is refused with both shapes.
-  expect_usage_error("rollout --env MountainCarContinuous-v0 --policy " + out + "/best.ckpt", "3 → 1");
+  // A checkpoint of another env is refused naming both envs; forced, its wrong shape names both shapes.
+  expect_usage_error("rollout --env MountainCarContinuous-v0 --policy " + out + "/best.ckpt", "trained on Pendulum-v1, not MountainCarContinuous-v0");
+  expect_usage_error("rollout --env MountainCarContinuous-v0 --force --policy " + out + "/best.ckpt", "3 → 1");
 }
 
 TEST_F(CliTest, TrainRefusesBadAlgorithmsKeysAndValues) {
