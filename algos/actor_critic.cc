@@ -91,14 +91,15 @@ void ActorCritic::update(const TransitionBatch& batch) {
   ++updates_;
   next_action_ = target_actor_.forward(ConstMatrixMap(batch.next_obs.data(), obs_dim_, batch.obs.cols()));
   improve(batch, next_action_);
+  // A step that left a parameter infinite or NaN: every later action and loss would be so too.
   auto finite = [](const Mlp& net) {
     return Eigen::Map<const Eigen::ArrayXf>(net.parameters().data(), static_cast<Eigen::Index>(net.parameter_count())).allFinite();
   };
-  const char* diverged = !finite(actor_) ? "actor" : nullptr;
-  for (const Mlp& critic : critics_) diverged = diverged != nullptr || finite(critic) ? diverged : "critic";
-  if (diverged != nullptr) {
-    throw LearnerDiverged(std::string("the ") + diverged + "'s parameters are no longer finite after update " +
-                          std::to_string(updates_) + "; lower actor_lr or critic_lr");
+  const bool actor_finite = finite(actor_);
+  if (!actor_finite || !std::all_of(critics_.begin(), critics_.end(), finite)) {
+    throw LearnerDiverged(std::string("the ") + (actor_finite ? "critic" : "actor") +
+                          "'s parameters are no longer finite after update " + std::to_string(updates_) +
+                          "; lower actor_lr or critic_lr");
   }
 }
 

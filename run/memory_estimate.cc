@@ -36,7 +36,8 @@ double parameters(int in, const std::vector<int>& hidden, int out) {
 
 std::string gigabytes(double bytes) {
   char text[32];
-  if (bytes < 1e9) std::snprintf(text, sizeof text, "%.0f MB", bytes / 1e6);
+  if (bytes < 1e6) std::snprintf(text, sizeof text, "%.0f kB", bytes / 1e3);
+  else if (bytes < 1e9) std::snprintf(text, sizeof text, "%.0f MB", bytes / 1e6);
   else std::snprintf(text, sizeof text, "%.1f GB", bytes / 1e9);
   return text;
 }

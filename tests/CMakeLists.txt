@@ -59,7 +59,7 @@ aerl_add_test(algos_test
   SOURCES algos/actor_critic_test.cc algos/aerl_test.cc algos/erl_test.cc algos/presets_test.cc
   LIBS aerl_run LABELS unit)
 aerl_add_test(run_test
-  SOURCES run/bootstrap_test.cc run/experiment_test.cc run/learning_curves_test.cc run/order_stats_test.cc
+  SOURCES run/bootstrap_test.cc run/experiment_test.cc run/learning_curves_test.cc run/memory_estimate_test.cc run/order_stats_test.cc
           run/published_scores_test.cc run/report_figures_test.cc run/run_dir_test.cc run/table1_test.cc
           run/trainer_test.cc run/training_test.cc
   LIBS aerl_run LABELS unit)
