@@ -23,6 +23,8 @@ constexpr std::uint32_t kMaxEnvIdLength = 256;
 // Larger widths or depths are taken as a corrupted header, not a network.
 constexpr std::uint32_t kMaxSizes = 64;
 constexpr std::uint32_t kMaxWidth = 1 << 20;
+// A larger file is not read into memory: it is taken for another kind of file.
+constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{1} << 31;
 
 std::uint64_t fnv1a(const unsigned char* data, std::size_t n, std::uint64_t hash = 0xcbf29ce484222325ULL) {
   for (std::size_t i = 0; i < n; ++i) {
@@ -96,6 +98,10 @@ Checkpoint load_checkpoint(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw std::runtime_error("checkpoint file '" + name + "' not found");
   std::ifstream in(path, std::ios::binary);
   if (!in || std::filesystem::is_directory(path)) throw std::runtime_error("cannot read checkpoint '" + name + "'");
+  if (std::filesystem::file_size(path) > kMaxFileBytes) {
+    throw std::runtime_error("checkpoint '" + name + "' is " + std::to_string(std::filesystem::file_size(path)) +
+                             " bytes, more than the " + std::to_string(kMaxFileBytes) + " a checkpoint may have");
+  }
   const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   return parse_checkpoint(bytes, name);
 }

@@ -144,6 +144,8 @@ const Case kCases[] = {
     // Checkpoints.
     {"CheckpointBadMagic", "printf 'NOTACKPT0123456789' > c.ckpt", "$AERL rollout --env Pendulum-v1 --policy c.ckpt", 2,
      {"'c.ckpt' is not an AERL checkpoint (bad magic)"}},
+    {"CheckpointTooLarge", "truncate -s 3G c.ckpt", "$AERL rollout --env Pendulum-v1 --policy c.ckpt", 2,
+     {"is 3221225472 bytes, more than the 2147483648 a checkpoint may have"}},
     {"CheckpointTruncatedHeader", "head -c 10 \"$CKPT\" > c.ckpt", "$AERL rollout --env Pendulum-v1 --policy c.ckpt", 2,
      {"checkpoint 'c.ckpt' is truncated: it ends inside the version field"}},
     {"CheckpointTruncatedParameters", "head -c 170 \"$CKPT\" > c.ckpt", "$AERL rollout --env Pendulum-v1 --policy c.ckpt", 2,
