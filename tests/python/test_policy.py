@@ -55,8 +55,10 @@ def test_bad_input_is_refused(tmp_path):
         aerl.load_policy(checkpoint)
     with pytest.raises(ValueError, match="policy network maps 8 → 2, the environment needs 3 → 1"):
         aerl.load_policy(checkpoint, env="Pendulum-v1")
-    with pytest.raises(ValueError, match="unknown policy"):
+    with pytest.raises(ValueError, match="policy file '.*missing.ckpt' not found"):
         aerl.load_policy(tmp_path / "missing.ckpt", env="Pendulum-v1")
+    with pytest.raises(ValueError, match="unknown policy 'clever'"):
+        aerl.load_policy("clever", env="Pendulum-v1")
     broken = tmp_path / "broken.ckpt"
     broken.write_bytes(b"not a checkpoint")
     with pytest.raises(RuntimeError, match="broken.ckpt"):
