@@ -32,9 +32,10 @@ CLI::Validator seed_range() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         std::uint64_t value = 0;
-        if (!text.empty() && text[0] != '-' && text[0] != '+' && parse_whole(text, value)) return "";
-        return "expected an integer from 0 to " + std::to_string(std::numeric_limits<std::uint64_t>::max()) +
-               ", got '" + text + "'";
+        if (!text.empty() && text[0] != '-' && text[0] != '+' && parse_whole(text, value))
+          return "";
+        return "expected an integer from 0 to " +
+               std::to_string(std::numeric_limits<std::uint64_t>::max()) + ", got '" + text + "'";
       },
       "0 to 2^64-1", "SEED");
 }

@@ -31,6 +31,7 @@ double physical_memory();
 
 /// Throws std::invalid_argument naming the keys and the bytes when `estimate` exceeds
 /// `available` bytes.
-void require_memory(const MemoryEstimate& estimate, const nlohmann::ordered_json& config, double available);
+void require_memory(const MemoryEstimate& estimate, const nlohmann::ordered_json& config,
+                    double available);
 
 }  // namespace aerl

@@ -10,7 +10,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    const aerl::Checkpoint checkpoint = aerl::parse_checkpoint(std::span<const unsigned char>(data, size), "fuzz.ckpt");
+    const aerl::Checkpoint checkpoint =
+        aerl::parse_checkpoint(std::span<const unsigned char>(data, size), "fuzz.ckpt");
     (void)checkpoint.net.parameter_count();
   } catch (const std::runtime_error&) {
   }

@@ -10,7 +10,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    const aerl::CsvTable table = aerl::parse_csv_table(std::string(reinterpret_cast<const char*>(data), size), "fuzz.csv");
+    const aerl::CsvTable table =
+        aerl::parse_csv_table(std::string(reinterpret_cast<const char*>(data), size), "fuzz.csv");
     (void)table.column("steps");
   } catch (const std::runtime_error&) {
   }

@@ -9,7 +9,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    const aerl::mjcf::Model model = aerl::mjcf::parse(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.xml");
+    const aerl::mjcf::Model model =
+        aerl::mjcf::parse(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.xml");
     (void)model.total_mass();
   } catch (const aerl::mjcf::ModelError&) {
   }

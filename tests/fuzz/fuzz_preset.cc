@@ -30,9 +30,12 @@ struct Fields {
   aerl::Activation activation = aerl::Activation::relu;
 
   aerl::ConfigFields fields() {
-    return {aerl::config_field("batch_size", count),    aerl::config_field("steps", steps),
-            aerl::config_field("actor_lr", rate),        aerl::config_field("elite_fraction", fraction),
-            aerl::config_field("early_termination", flag), aerl::config_field("actor_hidden", widths),
+    return {aerl::config_field("batch_size", count),
+            aerl::config_field("steps", steps),
+            aerl::config_field("actor_lr", rate),
+            aerl::config_field("elite_fraction", fraction),
+            aerl::config_field("early_termination", flag),
+            aerl::config_field("actor_hidden", widths),
             aerl::config_field("actor_activation", activation)};
   }
 };
@@ -40,13 +43,16 @@ struct Fields {
 // This process's directory of preset files, with a base preset the input may name: in memory
 // (/dev/shm) where there is one, since rewriting a file on ext4 waits for the disk.
 const fs::path& preset_dir() {
-  static const fs::path dir = [] {
-    const fs::path parent = fs::is_directory("/dev/shm") ? fs::path("/dev/shm") : fs::temp_directory_path();
-    const fs::path d = parent / ("aerl_fuzz_preset_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    std::ofstream(d / "td3.yml") << "defaults:\n  batch_size: 100\nenvs:\n  Pendulum-v1:\n    actor_lr: 0.001\n";
-    return d;
-  }();
+  static const fs::path dir =
+      [] {
+        const fs::path parent =
+            fs::is_directory("/dev/shm") ? fs::path("/dev/shm") : fs::temp_directory_path();
+        const fs::path d = parent / ("aerl_fuzz_preset_" + std::to_string(::getpid()));
+        fs::create_directories(d);
+        std::ofstream(d / "td3.yml")
+            << "defaults:\n  batch_size: 100\nenvs:\n  Pendulum-v1:\n    actor_lr: 0.001\n";
+        return d;
+      }();
   return dir;
 }
 

@@ -10,8 +10,11 @@
 namespace aerl {
 namespace {
 
-const nlohmann::ordered_json kConfig = {{"actor_hidden", {64, 64}}, {"critic_hidden", {64, 64}}, {"batch_size", 256},
-                                        {"buffer_size", 1000000}, {"population_size", 10}};
+const nlohmann::ordered_json kConfig = {{"actor_hidden", {64, 64}},
+                                        {"critic_hidden", {64, 64}},
+                                        {"batch_size", 256},
+                                        {"buffer_size", 1000000},
+                                        {"population_size", 10}};
 
 TEST(MemoryEstimateTest, BufferHoldsBothObservationsTheActionRewardAndFlag) {
   const MemoryEstimate m = estimate_memory(kConfig, 3, 1);
@@ -38,7 +41,10 @@ TEST(MemoryEstimateTest, TooMuchIsRefusedNamingTheKeysLargestFirst) {
     FAIL() << "accepted";
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("needs about 72.0 GB: replay buffer 72.0 GB (buffer_size=2000000000), minibatch 2 MB (batch_size=256), networks"), std::string::npos) << what;
+    EXPECT_NE(what.find("needs about 72.0 GB: replay buffer 72.0 GB (buffer_size=2000000000), "
+                        "minibatch 2 MB (batch_size=256), networks"),
+              std::string::npos)
+        << what;
     EXPECT_NE(what.find("this machine has 8.0 GB of memory"), std::string::npos) << what;
   }
   EXPECT_NO_THROW(require_memory(estimate_memory(kConfig, 3, 1), kConfig, 8e9));
