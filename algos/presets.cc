@@ -1,7 +1,9 @@
 #include "algos/presets.h"
 
 #include <algorithm>
+#include <cctype>
 #include <stdexcept>
+#include <system_error>
 
 namespace aerl {
 namespace {
@@ -42,9 +44,21 @@ void apply_section(const YAML::Node& section, const std::string& where, ConfigFi
   }
 }
 
+// Whether `base` names a preset beside its file: a short name, no path.
+bool is_preset_name(const YAML::Node& base) {
+  if (!base.IsScalar()) return false;
+  const std::string& text = base.Scalar();
+  const auto allowed = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+  };
+  return !text.empty() && text.size() <= 64 && text[0] != '.' &&
+         std::all_of(text.begin(), text.end(), allowed);
+}
+
 YAML::Node load(const fs::path& file) {
   const std::string name = file.string();
-  if (!fs::is_regular_file(file))
+  std::error_code error;
+  if (!fs::is_regular_file(file, error))
     throw std::invalid_argument("preset file '" + name + "' not found");
   if (fs::file_size(file) > kMaxPresetBytes) {
     throw std::invalid_argument("preset file '" + name + "' is " +
@@ -76,13 +90,15 @@ void apply_chain(const fs::path& file, const std::string& env_id,
     }
   }
   if (const YAML::Node base = root["base"]) {
-    if (!base.IsScalar())
-      throw std::invalid_argument("preset file '" + name + "' line " + line_of(base) +
-                                  ": base must be a preset name");
+    if (!is_preset_name(base))
+      throw std::invalid_argument(
+          "preset file '" + name + "' line " + line_of(base) +
+          ": base must be a preset name (up to 64 letters, digits, '-', '_' or '.')");
     const fs::path base_file = file.parent_path() / (base.Scalar() + ".yml");
     chain.push_back(file);
     for (const fs::path& earlier : chain) {
-      if (fs::exists(base_file) && fs::equivalent(base_file, earlier)) {
+      std::error_code error;
+      if (fs::equivalent(base_file, earlier, error)) {
         throw std::invalid_argument("preset file '" + name + "' line " + line_of(base) +
                                     ": base '" + base.Scalar() + "' leads back to '" +
                                     earlier.string() + "'");

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <set>
@@ -185,7 +186,8 @@ class Parser {
 
   int integer(const Value& v, const char* name) const {
     const auto x = numbers(v, name, 1, 1, Precision::full);
-    if (x[0] != std::floor(x[0]))
+    // (A value beyond int's range is refused before the conversion, which could not hold it.)
+    if (x[0] != std::floor(x[0]) || std::abs(x[0]) > std::numeric_limits<int>::max())
       fail(v.line, std::string("attribute '") + name + "' must be an integer");
     return static_cast<int>(x[0]);
   }

@@ -103,6 +103,8 @@ const Case kCases[] = {
      "$AERL train --algo td3 --env Pendulum-v1 --steps 10 --presets p", 2, {"preset file 'p/learner.yml' not found"}},
     {"PresetBaseLoop", "mkdir p && printf 'base: ddpg\\n' > p/td3.yml && printf 'base: td3\\n' > p/ddpg.yml",
      "$AERL train --algo td3 --env Pendulum-v1 --steps 10 --presets p", 2, {"base 'td3' leads back to 'p/td3.yml'"}},
+    {"PresetBaseNotAName", "mkdir p && printf 'base: ../elsewhere/td3\\n' > p/td3.yml",
+     "$AERL train --algo td3 --env Pendulum-v1 --steps 10 --presets p", 2, {"line 1: base must be a preset name"}},
     {"PresetTooLarge", "mkdir p && head -c 1100000 /dev/zero | tr '\\0' '#' > p/td3.yml",
      "$AERL train --algo td3 --env Pendulum-v1 --steps 10 --presets p", 2, {"1100000 bytes, more than the 1048576"}},
     // `--set` keys and values.
@@ -237,6 +239,8 @@ const Case kCases[] = {
      {"d/models/hopper.xml: cannot open the model file"}},
     {"ModelUnsupportedElement", DATA_COPY "sed -i 's|<worldbody>|<worldbody><tendon/>|' d/models/hopper.xml",
      "AERL_DATA_DIR=d $AERL describe --env HopperBulletEnv-v0", 2, {"d/models/hopper.xml:", "unsupported element <tendon>"}},
+    {"ModelIntegerBeyondInt", DATA_COPY "sed -i 's/contype=\"1\"/contype=\"1e300\"/' d/models/hopper.xml",
+     "AERL_DATA_DIR=d $AERL describe --env HopperBulletEnv-v0", 2, {"d/models/hopper.xml:11: attribute 'contype' must be an integer"}},
     {"ModelRangeWithoutLimited", DATA_COPY "sed -i 's/<joint limited=\"true\" /<joint /' d/models/hopper.xml",
      "AERL_DATA_DIR=d $AERL describe --env HopperBulletEnv-v0", 2, {"d/models/hopper.xml:", "joint has 'range' but not 'limited'"}},
 };
