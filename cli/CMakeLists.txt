@@ -12,6 +12,7 @@ add_executable(aerl
   compare_command.cc
   describe_command.cc
   envs_command.cc
+  number_checks.cc
   action_replay.cc
   progress_output.cc
   report_command.cc
@@ -32,3 +33,4 @@ if(MPI_CXX_FOUND)
   target_link_libraries(aerl PRIVATE MPI::MPI_CXX)
   target_compile_definitions(aerl PRIVATE AERL_HAVE_MPI)
 endif()
+install(TARGETS aerl RUNTIME)

@@ -61,7 +61,7 @@ TrainSummary recorded_summary(const SweepJob& job) {
   const ProgressRow& last = r.progress.back();
   TrainSummary s{.experiment = job.spec, .dir = job.dir, .steps = r.steps, .population = r.population};
   s.result = {.steps = last.steps, .episodes = last.episodes, .wall_s = last.wall_s, .final_eval_mean = last.eval_mean,
-              .final_eval_std = last.eval_std, .evaluated = true};
+              .final_eval_std = last.eval_std, .evaluations = static_cast<int>(r.progress.size())};
   s.result.best_eval_mean = last.eval_mean;
   for (const ProgressRow& row : r.progress) s.result.best_eval_mean = std::max(s.result.best_eval_mean, row.eval_mean);
   return s;

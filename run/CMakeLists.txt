@@ -22,6 +22,7 @@ add_library(aerl_run
   config_difference.cc
   experiment.cc
   learning_curves.cc
+  memory_estimate.cc
   order_stats.cc
   plot_script.cc
   published_scores.cc

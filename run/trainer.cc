@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "algos/actor_critic.h"
 #include "core/mlp_policy.h"
 #include "core/rollout.h"
 
@@ -134,7 +135,7 @@ TrainResult Trainer::run(const std::atomic<bool>& stop, ProgressOutput progress)
       loop.has_best = true;
       loop.best_mean = stats.mean;
     }
-    dir_.save_checkpoints(algorithm_.evaluation_actor(), best);
+    dir_.save_checkpoints(algorithm_.evaluation_actor(), spec.id, best);
     loop.evaluated_at = loop.steps;
     if (progress == ProgressOutput::lines) {
       const double fps = loop.steps / std::max(wall, 1e-9);
@@ -158,7 +159,13 @@ TrainResult Trainer::run(const std::atomic<bool>& stop, ProgressOutput progress)
   // A stop request is honoured where the run can resume from: between episodes.
   auto stopping = [&] { return stop.load() && (snapshot_ == nullptr || algorithm_.between_episodes()); };
   while (loop.steps < config_.steps && !stopping()) {
-    loop.steps += algorithm_.iterate(config_.steps - loop.steps);
+    try {
+      loop.steps += algorithm_.iterate(config_.steps - loop.steps);
+    } catch (const LearnerDiverged& e) {
+      const StepAccount taken = algorithm_.step_account();
+      result.diverged = "learner diverged at step " + std::to_string(taken.rl_steps + taken.pop_steps) + ": " + e.what();
+      break;
+    }
     if (generations_) dir_.append_generations(algorithm_.take_generations());
     if (loop.steps >= loop.next_eval) {
       evaluate();
@@ -178,8 +185,8 @@ TrainResult Trainer::run(const std::atomic<bool>& stop, ProgressOutput progress)
                    eta(fps).c_str());
     }
   }
-  result.interrupted = loop.steps < config_.steps;
-  if (!result.interrupted && loop.evaluated_at != loop.steps) evaluate();
+  result.interrupted = loop.steps < config_.steps && result.diverged.empty();
+  if (!result.interrupted && result.diverged.empty() && loop.evaluated_at != loop.steps) evaluate();
   if (progress == ProgressOutput::terminal) std::fprintf(stderr, "\n");
   result.steps = loop.steps;
   result.episodes = algorithm_.episodes();
@@ -187,7 +194,7 @@ TrainResult Trainer::run(const std::atomic<bool>& stop, ProgressOutput progress)
   result.final_eval_mean = loop.last_mean;
   result.final_eval_std = loop.last_std;
   result.best_eval_mean = loop.best_mean;
-  result.evaluated = loop.has_best;
+  result.evaluations = static_cast<int>(dir_.progress_rows());
   return result;
 }
 

@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <string>
 
 #include "algos/algorithm.h"
 #include "algos/config_fields.h"
@@ -44,7 +45,6 @@ struct TrainResult {
   double final_eval_mean = 0;  ///< Mean return of the last evaluation.
   double final_eval_std = 0;   ///< Its standard deviation.
   double best_eval_mean = 0;   ///< Best evaluation mean (whose actor is best.ckpt).
-  bool evaluated = false;      ///< Whether there was an evaluation (an interrupted run may have none).
   bool interrupted = false;    ///< Stopped by a signal before the budget was spent.
   long resumed_at = -1;        ///< The step its snapshot was taken at, when it resumed (else −1).
   std::uintmax_t resume_bytes = 0;  ///< Bytes of the snapshot it resumed from.
@@ -52,6 +52,10 @@ struct TrainResult {
   long snapshots = 0;          ///< Snapshots written by this process.
   double snapshot_seconds = 0; ///< Their wall-clock seconds in all.
   SnapshotCost last_snapshot;  ///< What the last one cost.
+  int evaluations = 0;         ///< Rows of progress.csv (an interrupted run may have none yet).
+  /// "learner diverged at step N: …" when the learner's parameters stopped being finite (the run
+  /// then ends there, its files holding the evaluations before it); empty otherwise.
+  std::string diverged;
 };
 
 /// Runs an Algorithm for a step budget. Every `eval_every` steps it evaluates the algorithm's

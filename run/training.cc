@@ -130,7 +130,9 @@ TrainSummary train(const TrainRequest& request, const std::atomic<bool>& stop) {
     throw;
   }
   summary.steps = experiment.algorithm->step_account();
-  if (summary.result.interrupted) {
+  if (!summary.result.diverged.empty()) {
+    dir.set_state(RunState::failed, summary.result.diverged);
+  } else if (summary.result.interrupted) {
     dir.set_state(RunState::interrupted);
   } else {
     if (!request.keep_snapshot) snapshot.remove();

@@ -48,7 +48,7 @@ aerl_add_test(core_test
           core/run_log_test.cc core/spaces_test.cc
   LIBS aerl_core LABELS unit)
 # The test reads the build's default data directory.
-target_compile_definitions(core_test PRIVATE AERL_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_compile_definitions(core_test PRIVATE AERL_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 # Apart, because it replaces the global operator new to count allocations.
 aerl_add_test(mlp_test SOURCES core/mlp_test.cc LIBS aerl_core LABELS unit)
 aerl_add_test(envs_test
@@ -59,9 +59,9 @@ aerl_add_test(algos_test
   SOURCES algos/actor_critic_test.cc algos/aerl_test.cc algos/erl_test.cc algos/presets_test.cc
   LIBS aerl_run LABELS unit)
 aerl_add_test(run_test
-  SOURCES run/bootstrap_test.cc run/experiment_test.cc run/learning_curves_test.cc run/order_stats_test.cc
-          run/published_scores_test.cc run/report_figures_test.cc run/run_dir_test.cc run/snapshot_test.cc
-          run/table1_test.cc
+  SOURCES run/bootstrap_test.cc run/experiment_test.cc run/learning_curves_test.cc run/memory_estimate_test.cc
+          run/order_stats_test.cc run/published_scores_test.cc run/report_figures_test.cc run/run_dir_test.cc
+          run/snapshot_test.cc run/table1_test.cc
           run/trainer_test.cc run/training_test.cc
   LIBS aerl_run LABELS unit)
 aerl_add_test(learning_test SOURCES algos/learning_test.cc LIBS aerl_run LABELS learning)
@@ -82,6 +82,17 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
                              AERL_MPIRUN="${MPIEXEC_EXECUTABLE}")
   add_dependencies(sweep_mpi_test aerl)
 endif()
+aerl_add_test(bad_input_test SOURCES cli/bad_input_test.cc LIBS aerl_core LABELS cli)
+target_compile_definitions(bad_input_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>"
+                           AERL_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                           AERL_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
+add_dependencies(bad_input_test aerl)
+# The installed program, run from a temporary prefix with the source tree out of reach.
+add_test(NAME program_install COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/install_test.sh" "${PROJECT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}")
+set_tests_properties(program_install PROPERTIES LABELS cli TIMEOUT 600)
+# The fuzz targets, built in a tree of their own with clang and each run for 10 s on its corpus.
+add_test(NAME fuzz_parsers COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh" "${PROJECT_BINARY_DIR}/fuzz" 10)
+set_tests_properties(fuzz_parsers PROPERTIES LABELS fuzz TIMEOUT 1800)
 aerl_add_test(box2d_test
   SOURCES envs/box2d/bipedal_walker_sim_test.cc envs/box2d/bipedal_walker_test.cc
           envs/box2d/heuristics_test.cc envs/box2d/lunar_lander_sim_test.cc

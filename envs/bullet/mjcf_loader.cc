@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <set>
@@ -185,7 +186,8 @@ class Parser {
 
   int integer(const Value& v, const char* name) const {
     const auto x = numbers(v, name, 1, 1, Precision::full);
-    if (x[0] != std::floor(x[0]))
+    // (A value beyond int's range is refused before the conversion, which could not hold it.)
+    if (x[0] != std::floor(x[0]) || std::abs(x[0]) > std::numeric_limits<int>::max())
       fail(v.line, std::string("attribute '") + name + "' must be an integer");
     return static_cast<int>(x[0]);
   }
@@ -623,6 +625,12 @@ double Model::total_mass() const {
 }
 
 Model parse(std::string_view xml, const std::string& source) {
+  // Larger texts are taken for a mistake, not a robot (tinyxml2 itself limits the nesting depth).
+  constexpr std::size_t kMaxModelBytes = 1 << 22;
+  if (xml.size() > kMaxModelBytes) {
+    throw ModelError(source + ":1: the model is " + std::to_string(xml.size()) + " bytes, more than the " +
+                     std::to_string(kMaxModelBytes) + " a model may have");
+  }
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
     throw ModelError(source + ":" + std::to_string(doc.ErrorLineNum()) + ": malformed XML (" +
