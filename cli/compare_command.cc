@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/number_checks.h"
 #include "cli/progress_output.h"
 #include "cli/stop_signal.h"
 #include "cli/train_summary.h"
@@ -138,15 +139,15 @@ void add_compare_command(CLI::App& app) {
   c->presets = data_path("presets").string();
   auto* cmd = app.add_subcommand("compare", "Train several algorithms with one budget and seed, and compare them");
   cmd->add_option("--env", c->env, "Environment id (see `aerl envs`)")->required();
-  cmd->add_option("--steps", c->steps, "Environment-step budget of each run")->required()->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", c->seed, "Run seed (the same for every algorithm)")->capture_default_str();
+  cmd->add_option("--steps", c->steps, "Environment-step budget of each run")->required()->check(at_least_one());
+  cmd->add_option("--seed", c->seed, "Run seed (the same for every algorithm)")->check(seed_range())->capture_default_str();
   cmd->add_option("--algos", c->algos,
                   std::string("Entries NAME[:key=value...], NAME one of ") + kAlgorithms + "; e.g. aerl-td3:early_termination=true")
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--out", c->out, "Directory of the runs (default runs/compare-<env>-s<seed>)");
   cmd->add_option("--eval-every", c->eval_every, "Evaluate every E steps (default: each preset's)")
-      ->check(CLI::PositiveNumber);
+      ->check(at_least_one());
   cmd->add_option("--presets", c->presets, "Directory of <algo>.yml presets")->capture_default_str();
   cmd->add_flag("--force", c->force, "Start anew the entries whose directory holds a run of another configuration");
   cmd->footer(

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/number_checks.h"
 #include "cli/stop_signal.h"
 #include "cli/sweep_mpi.h"
 #include "cli/sweep_runner.h"
@@ -104,7 +105,7 @@ void add_sweep_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("sweep", "Run a sweep file's grid of runs as a job queue, then report its root");
   cmd->add_option("file", c->file, "Sweep file (YAML: root, envs, algos, seeds, steps; see data/sweeps/)")->required();
   cmd->add_option("--jobs", c->jobs, "Runs at once (default: the cores divided by each run's threads)")
-      ->check(CLI::PositiveNumber);
+      ->check(at_least_one());
   cmd->add_option("--shard", c->shard,
                   "Run only part i of n (i from 0): every n-th job from the i-th, e.g. a Slurm job array's "
                   "--shard $SLURM_ARRAY_TASK_ID/n");
