@@ -7,10 +7,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "algos/presets.h"
@@ -41,19 +43,26 @@ struct Fields {
 };
 
 // This process's directory of preset files, with a base preset the input may name: in memory
-// (/dev/shm) where there is one, since rewriting a file on ext4 waits for the disk.
+// (/dev/shm) where there is one, since rewriting a file on ext4 waits for the disk. Kept for the
+// whole process (never freed, so that the exit handler that removes it can still read it).
 const fs::path& preset_dir() {
-  static const fs::path dir =
+  static const fs::path* const dir =
       [] {
         const fs::path parent =
             fs::is_directory("/dev/shm") ? fs::path("/dev/shm") : fs::temp_directory_path();
-        const fs::path d = parent / ("aerl_fuzz_preset_" + std::to_string(::getpid()));
-        fs::create_directories(d);
-        std::ofstream(d / "td3.yml")
+        auto* d = new fs::path(parent / ("aerl_fuzz_preset_" + std::to_string(::getpid())));
+        fs::create_directories(*d);
+        std::ofstream(*d / "td3.yml")
             << "defaults:\n  batch_size: 100\nenvs:\n  Pendulum-v1:\n    actor_lr: 0.001\n";
+        // Removed when the fuzzer exits normally (after a crash it stays beside the crashing
+        // input).
+        std::atexit([] {
+          std::error_code ignored;
+          fs::remove_all(preset_dir(), ignored);
+        });
         return d;
       }();
-  return dir;
+  return *dir;
 }
 
 }  // namespace
