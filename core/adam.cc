@@ -39,6 +39,29 @@ float clip_grad_norm(std::span<float> grads, float max_norm) {
   return norm;
 }
 
+namespace {
+
+struct AdamStep {
+  float beta1, beta2, step_size, root_correction2, epsilon;
+};
+
+// m ← β1·m + (1 − β1)·g, v ← β2·v + (1 − β2)·g², p ← p − step·m / (√v / √(1 − β2^t) + ε), in one
+// pass, compiled for AVX-512, AVX2 and the baseline and chosen at start-up (the default build's
+// Eigen is compiled for SSE2 only). Products, sums, square roots and quotients round the same on
+// every instruction set, and this file is compiled without contracting them into fused
+// multiply-adds, so every version gives the same bits.
+__attribute__((target_clones("avx512f", "avx2", "default")))
+void adam_update(float* __restrict p, const float* __restrict g, float* __restrict m, float* __restrict v,
+                 std::size_t n, AdamStep s) {
+  for (std::size_t i = 0; i < n; ++i) {
+    m[i] = s.beta1 * m[i] + (1.0f - s.beta1) * g[i];
+    v[i] = s.beta2 * v[i] + (1.0f - s.beta2) * (g[i] * g[i]);
+    p[i] -= s.step_size * m[i] / (std::sqrt(v[i]) / s.root_correction2 + s.epsilon);
+  }
+}
+
+}  // namespace
+
 float Adam::step(std::span<float> params, std::span<float> grads) {
   assert(params.size() == m_.size() && grads.size() == m_.size());
   const float norm = clip_grad_norm(grads, config_.max_grad_norm);
@@ -50,13 +73,8 @@ float Adam::step(std::span<float> params, std::span<float> grads) {
   const double correction2 = 1.0 - std::pow(static_cast<double>(b2), static_cast<double>(t_));
   const auto step_size = static_cast<float>(config_.learning_rate / correction1);
   const auto root_correction2 = static_cast<float>(std::sqrt(correction2));
-  // Array expressions so that Eigen runs the update on SIMD packets.
-  Eigen::Map<Eigen::ArrayXf> p(params.data(), static_cast<Eigen::Index>(params.size()));
-  const Eigen::Map<const Eigen::ArrayXf> g(grads.data(), p.size());
-  Eigen::Map<Eigen::ArrayXf> m(m_.data(), p.size()), v(v_.data(), p.size());
-  m = b1 * m + (1.0f - b1) * g;
-  v = b2 * v + (1.0f - b2) * g.square();
-  p -= step_size * m / (v.sqrt() / root_correction2 + config_.epsilon);
+  adam_update(params.data(), grads.data(), m_.data(), v_.data(), params.size(),
+              {b1, b2, step_size, root_correction2, config_.epsilon});
   return norm;
 }
 

@@ -179,8 +179,10 @@ void Mlp::forward_columns(int c0, int n) {
     auto v = layer(l, params_);
     const ConstMatrixMap x(act_[l].data() + static_cast<std::size_t>(c0) * in, in, n);
     MatrixMap y(act_[l + 1].data() + static_cast<std::size_t>(c0) * out, out, n);
-    y.noalias() = v.weight * x;
-    y.colwise() += v.bias;
+    // The bias first, then the product added to it: one pass over y instead of zeroing it for the
+    // product and adding the bias after (the same sums: the product's are added to y at once).
+    for (int c = 0; c < n; ++c) y.col(c) = v.bias;
+    y.noalias() += v.weight * x;
     if (normed(l)) {
       // Layer norm per sample (column): n = (y − mean)/√(var + ε); y ← gain ⊙ n + shift.
       MatrixMap normal(normalized_[l].data() + static_cast<std::size_t>(c0) * out, out, n);
