@@ -12,7 +12,8 @@
 #   ./run.sh learning    only the learning regressions (label `learning`, the `slow` ones too)
 #   ./run.sh package     `pip install .` into a new venv and the installed package checked (label `install`)
 #   ./run.sh bench       build and run the benchmarks, then this build beside a -march=native one
-#                        and HalfCheetah beside MuJoCo; JSON under bench/results/<machine>/
+#                        and HalfCheetah beside MuJoCo; JSON under bench/results/<machine>/, and the
+#                        throughput figures from them (bench/figures.py, figures.md there)
 #   ./run.sh peers       TD3 updates/s of ours beside PyTorch's and Stable-Baselines3's (bench/peers/);
 #                        JSON in bench/results/<machine>/peers.json
 #   ./run.sh build       configure and build only
@@ -49,7 +50,7 @@ install_missing() {  # PACKAGE...
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
-build() {
+build() {  # [TARGET...]: only these targets (default: all)
   install_missing "${packages[@]}"
   local flags=()
   if [ "${AERL_SANITIZE:-0}" = 1 ]; then
@@ -69,7 +70,7 @@ build() {
   else
     cmake "$build_dir" "${flags[@]}" >/dev/null
   fi
-  cmake --build "$build_dir" -j "${AERL_JOBS:-$(nproc)}"
+  cmake --build "$build_dir" -j "${AERL_JOBS:-$(nproc)}" ${1:+--target "$@"}
 }
 
 # make_venv NAME REQUIREMENTS WHAT: the virtual environment build/NAME with the pinned packages of
@@ -163,15 +164,17 @@ case "$cmd" in
       "$b" --benchmark_out="$out/$name.json" --benchmark_out_format=json "$@"
     done
     default_dir=$build_dir
-    AERL_BUILD_DIR="$root/build-native" AERL_NATIVE=1 AERL_BLAS=0 build
+    AERL_BUILD_DIR="$root/build-native" AERL_NATIVE=1 AERL_BLAS=0 build bench_nn
     python3 "$root/bench/compare_builds.py" --default "$default_dir" --native "$root/build-native" --out "$out"
     python3 "$root/bench/mujoco_speed.py" --build "$default_dir" --venv "$default_dir/parity-venv" --out "$out"
+    python3 "$root/bench/figures.py" "$out"
     ;;
   peers)
     build
     torch_venv
     "$build_dir/torch-venv/bin/python" "$root/bench/peers/td3_peers.py" --bench-nn "$build_dir/bench/bench_nn" \
       --machine "$(machine_name)" --out "$root/bench/results/$(machine_name)/peers.json" "$@"
+    python3 "$root/bench/figures.py" "$root/bench/results/$(machine_name)"
     ;;
   build) build ;;
   -h|--help|help) usage ;;

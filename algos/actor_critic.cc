@@ -111,10 +111,6 @@ const Matrix& ActorCritic::critic_input(const Matrix& obs, const Matrix& action)
 }
 
 bool ActorCritic::parallel_critics(long batch) const {
-  // Below about two million multiply-adds a critic (32 × 64-64 nets: 40 thousand), starting a
-  // thread costs more than the second critic's work, and on a loaded machine a thread that waits
-  // for a core costs a scheduler slice per update.
-  constexpr long kParallelWork = 1L << 21;
   return critic_count() > 1 && threads() > 1 && batch * static_cast<long>(critics_[0].parameter_count()) >= kParallelWork;
 }
 

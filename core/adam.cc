@@ -62,9 +62,9 @@ void adam_update(float* __restrict p, const float* __restrict g, float* __restri
 
 }  // namespace
 
-float Adam::step(std::span<float> params, std::span<float> grads) {
+void Adam::step(std::span<float> params, std::span<float> grads) {
   assert(params.size() == m_.size() && grads.size() == m_.size());
-  const float norm = clip_grad_norm(grads, config_.max_grad_norm);
+  if (config_.max_grad_norm > 0.0f) clip_grad_norm(grads, config_.max_grad_norm);
   ++t_;
   const float b1 = config_.beta1, b2 = config_.beta2;
   // The bias corrections in double, as PyTorch computes them: 1 − β^t in float would round β^t
@@ -75,7 +75,6 @@ float Adam::step(std::span<float> params, std::span<float> grads) {
   const auto root_correction2 = static_cast<float>(std::sqrt(correction2));
   adam_update(params.data(), grads.data(), m_.data(), v_.data(), params.size(),
               {b1, b2, step_size, root_correction2, config_.epsilon});
-  return norm;
 }
 
 void Adam::save(StateWriter& out) const {

@@ -28,8 +28,7 @@ class Adam {
   Adam(std::size_t parameter_count, AdamConfig config);
 
   /// One step: clips `grads` in place if configured, then updates `params`.
-  /// Returns the gradient's L2 norm before clipping.
-  float step(std::span<float> params, std::span<float> grads);
+  void step(std::span<float> params, std::span<float> grads);
 
   /// The configuration.
   [[nodiscard]] const AdamConfig& config() const { return config_; }

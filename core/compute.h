@@ -13,6 +13,11 @@ namespace aerl {
 void set_threads(int n);
 /// The threads every parallel part uses now.
 [[nodiscard]] int threads();
+/// Multiply-adds of one part below which a parallel region gives it no thread of its own: about
+/// two million (a 64-64 critic at batch 32 is forty thousand); below it, starting a thread costs
+/// more than the work, and on a loaded machine a thread that waits for a core costs a scheduler
+/// slice every time.
+inline constexpr long kParallelWork = 1L << 21;
 /// Makes every BLAS product called from this thread outside a parallel region run on one thread
 /// (OpenBLAS starts with one thread per core; set_threads() does it too): OpenMP's own thread
 /// count stays 1, and every parallel region of the suite names its threads from threads().

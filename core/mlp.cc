@@ -153,6 +153,11 @@ void Mlp::reserve(int batch) {
 
 int Mlp::chunk_count(int batch) { return (batch + kChunkColumns - 1) / kChunkColumns; }
 
+bool Mlp::parallel_chunks(int chunks) const {
+  return threads() > 1 && chunks >= threads() &&
+         static_cast<long>(kChunkColumns) * static_cast<long>(parameter_count()) >= kParallelWork;
+}
+
 ConstMatrixMap Mlp::forward(const ConstMatrixMap& input) {
   if (input.rows() != input_size()) {
     throw std::invalid_argument("Mlp::forward: input has " + std::to_string(input.rows()) +
@@ -163,9 +168,8 @@ ConstMatrixMap Mlp::forward(const ConstMatrixMap& input) {
   batch_ = batch;
   MatrixMap(act_[0].data(), input_size(), batch) = input;
   const int chunks = chunk_count(batch);
-  // Columns are independent: each chunk goes through every layer on its own. Threads only for two
-  // chunks or more each: fewer do not pay for the fork and join (ERL's batch of 128 on 2 threads).
-#pragma omp parallel for schedule(static) num_threads(std::min(threads(), chunks)) if (threads() > 1 && chunks >= 2 * threads())
+  // Columns are independent: each chunk goes through every layer on its own.
+#pragma omp parallel for schedule(static) num_threads(std::min(threads(), chunks)) if (parallel_chunks(chunks))
   for (int c = 0; c < chunks; ++c) {
     const int c0 = c * kChunkColumns;
     forward_columns(c0, std::min(kChunkColumns, batch - c0));
@@ -225,7 +229,7 @@ void Mlp::backward(const ConstMatrixMap& grad_output, std::span<float> grads, Ma
   if (!grads.empty() && chunks > 1) {
     chunk_grads_.resize(static_cast<std::size_t>(chunks - 1) * params_.size());
   }
-#pragma omp parallel for schedule(static) num_threads(std::min(threads(), chunks)) if (threads() > 1 && chunks >= 2 * threads())
+#pragma omp parallel for schedule(static) num_threads(std::min(threads(), chunks)) if (parallel_chunks(chunks))
   for (int c = 0; c < chunks; ++c) {
     const int c0 = c * kChunkColumns;
     std::span<float> g = grads.empty() || c == 0 ? grads

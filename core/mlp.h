@@ -57,7 +57,7 @@ using MatrixMap = Eigen::Map<Matrix>;
 /// the first call at a batch size, forward() and backward() allocate nothing.
 ///
 /// A batch is processed in chunks of kChunkColumns samples, on up to threads() threads when there
-/// are at least two chunks per thread: each
+/// is a chunk per thread and a chunk is worth a thread (kParallelWork): each
 /// chunk's columns go forward and back on their own, and the parameter gradient is the sum of the
 /// chunks' gradients in chunk order. The chunks depend on the batch size alone, so the results do
 /// not depend on the thread count.
@@ -110,7 +110,7 @@ class Mlp {
                 MatrixMap* grad_input = nullptr);
 
   /// Samples per chunk of a batch (see the class comment).
-  static constexpr int kChunkColumns = 64;
+  static constexpr int kChunkColumns = 128;
 
   /// Floating-point operations of the matrix products of one forward pass (2·m·n·k each).
   [[nodiscard]] double forward_flops(int batch) const;
@@ -123,6 +123,9 @@ class Mlp {
   };
   void reserve(int batch);
   static int chunk_count(int batch);
+  // Whether a pass over `chunks` chunks runs them on threads: one chunk a thread at least, each
+  // chunk worth one (kParallelWork).
+  [[nodiscard]] bool parallel_chunks(int chunks) const;
   // forward() / backward() of the columns [c0, c0 + n) of the current batch; backward writes that
   // chunk's parameter gradient into `grads` (overwritten; empty to skip).
   void forward_columns(int c0, int n);

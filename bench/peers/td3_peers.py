@@ -1,7 +1,7 @@
 """TD3 updates per second of ours (bench_nn's BM_Td3Update) beside the same update in PyTorch and
 Stable-Baselines3's TD3 train step, all on the CPU, measured in one run: each round times ours
-(each build given), then PyTorch at each thread count, then SB3 at each, one after another, and
-the ratios are taken within a round, so that a change of the machine's load between rounds
+(each build given) at each thread count, then PyTorch at each, then SB3 at each, one after
+another, and the ratios (ours ÷ peer at the same thread count) are taken within a round, so that a change of the machine's load between rounds
 cancels. Rates are per wall second; per CPU second too for one thread, which a loaded machine
 disturbs less. Writes one JSON document (rounds, medians, ratios, load averages, builds,
 versions) and prints a Markdown table.
@@ -53,13 +53,17 @@ def time_updates(update, min_time: float, warmup: int = 10) -> dict:
     return {"updates": n, "wall_s": wall, "cpu_s": cpu, "updates_per_s": n / wall}
 
 
-def ours(bench_nn: Path, min_time: float) -> dict:
-    """BM_Td3Update of `bench_nn`, run with --benchmark_format=json: updates per wall second (and
-    per CPU second) and the benchmark's own context."""
-    r = subprocess.run([str(bench_nn), "--benchmark_filter=^BM_Td3Update$", "--benchmark_format=json",
+def ours(bench_nn: Path, threads: int, min_time: float) -> dict:
+    """BM_Td3Update/threads:`threads` of `bench_nn`, run with --benchmark_format=json: updates per
+    wall second (and per CPU second) and the benchmark's own context."""
+    name = f"BM_Td3Update/threads:{threads}/real_time"
+    r = subprocess.run([str(bench_nn), f"--benchmark_filter=^{name}$", "--benchmark_format=json",
                         f"--benchmark_min_time={min_time}"], check=True, capture_output=True, text=True)
     doc = json.loads(r.stdout)
-    (run,) = [b for b in doc["benchmarks"] if b["name"] == "BM_Td3Update"]
+    runs = [b for b in doc["benchmarks"] if b["name"] == name]
+    if len(runs) != 1:
+        raise SystemExit(f"td3_peers: {bench_nn} has no benchmark {name}")
+    run = runs[0]
     scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[run["time_unit"]]
     return {"updates": run["iterations"], "updates_per_s": 1.0 / (run["real_time"] * scale),
             "updates_per_cpu_s": 1.0 / (run["cpu_time"] * scale),
@@ -84,10 +88,11 @@ def build_label(flags: dict) -> str:
 
 
 def measure_round(builds: dict, threads: list, min_time: float) -> dict:
-    """One round: ours (each build), then PyTorch and SB3 at each thread count, with the load
+    """One round: ours (each build), PyTorch and SB3, each at every thread count, with the load
     average before."""
     row = {"load_average": list(os.getloadavg()),
-           "ours": {label: ours(path, min_time) for label, path in builds.items()}, "torch": {}, "sb3": {}}
+           "ours": {label: {str(n): ours(path, n, min_time) for n in threads} for label, path in builds.items()},
+           "torch": {}, "sb3": {}}
     for n in threads:
         torch.set_num_threads(n)
         learner = torch_td3.TorchTd3(seed=0)
@@ -109,24 +114,26 @@ def summarise(rounds: list, builds: dict, threads: list) -> dict:
     """Medians over rounds of each rate and of each within-round ratio ours ÷ peer."""
     med, ratios = {}, {}
     for label in builds:
-        med[f"ours_{label}"] = statistics.median(r["ours"][label]["updates_per_s"] for r in rounds)
+        for n in threads:
+            med[f"ours_{label}_{n}t"] = statistics.median(r["ours"][label][str(n)]["updates_per_s"] for r in rounds)
     for peer in ("torch", "sb3"):
         for n in threads:
             key = f"{peer}_{n}t"
             med[key] = statistics.median(r[peer][str(n)]["updates_per_s"] for r in rounds)
             for label in builds:
-                per_round = [r["ours"][label]["updates_per_s"] / r[peer][str(n)]["updates_per_s"] for r in rounds]
-                ratios[f"ours_{label}/{key}"] = {"median": statistics.median(per_round), "min": min(per_round),
-                                                 "max": max(per_round)}
+                per_round = [r["ours"][label][str(n)]["updates_per_s"] / r[peer][str(n)]["updates_per_s"]
+                             for r in rounds]
+                ratios[f"ours_{label}_{n}t/{key}"] = {"median": statistics.median(per_round), "min": min(per_round),
+                                                      "max": max(per_round)}
     # Per CPU second: steadier than wall time on a loaded machine for one thread, meaningless for
     # several (their CPU time counts waiting threads that spin).
     cpu_ratios = {}
     for label in builds:
         for peer in ("torch", "sb3"):
             if "1" in rounds[0][peer]:
-                per_round = [r["ours"][label]["updates_per_cpu_s"] / (r[peer]["1"]["updates"] / r[peer]["1"]["cpu_s"])
+                per_round = [r["ours"][label]["1"]["updates_per_cpu_s"] / (r[peer]["1"]["updates"] / r[peer]["1"]["cpu_s"])
                              for r in rounds]
-                cpu_ratios[f"ours_{label}/{peer}_1t"] = statistics.median(per_round)
+                cpu_ratios[f"ours_{label}_1t/{peer}_1t"] = statistics.median(per_round)
     return {"median_updates_per_s": med, "ratios": ratios, "cpu_time_ratios_1_thread": cpu_ratios}
 
 
@@ -140,7 +147,8 @@ def main() -> int:
     parser.add_argument("--rounds", type=int, default=3, help="rounds of measurements (default 3)")
     parser.add_argument("--min-time", type=float, default=3.0, help="seconds per measurement (default 3)")
     parser.add_argument("--threads", type=int, nargs="+", default=[2, 1],
-                        help="PyTorch thread counts (torch.set_num_threads), default 2 1")
+                        help="thread counts of every implementation (ours: BM_Td3Update/threads:N; "
+                             "PyTorch: torch.set_num_threads), default 2 1")
     args = parser.parse_args()
     builds, flags = {}, {}
     for path in args.bench_nn:
@@ -158,13 +166,14 @@ def main() -> int:
     for i in range(args.rounds):
         rounds.append(measure_round(builds, args.threads, args.min_time))
         r = rounds[-1]
-        ourselves = "  ".join(f"ours {label} {r['ours'][label]['updates_per_s']:.1f}" for label in builds)
+        ourselves = "  ".join(f"ours {label} {n}t {r['ours'][label][str(n)]['updates_per_s']:.1f}"
+                              for label in builds for n in args.threads)
         peers = "  ".join(f"{p} {n}t {r[p][str(n)]['updates_per_s']:.1f}" for p in ("torch", "sb3") for n in args.threads)
         print(f"round {i + 1}/{args.rounds} (load {r['load_average'][0]:.2f}): {ourselves}  {peers} updates/s",
               file=sys.stderr)
     summary = summarise(rounds, builds, args.threads)
     doc = {
-        "what": "TD3 updates/s: bench_nn BM_Td3Update (ours, one thread) beside PyTorch and SB3 on the CPU, "
+        "what": "TD3 updates/s: bench_nn BM_Td3Update (ours) beside PyTorch and SB3 on the CPU, "
                 "obs 17, act 6, 256-256 actor and twin critics, batch 256, Adam 3e-4, delay 2, smoothing 0.2/0.5",
         "machine": args.machine,
         "started": started.isoformat(timespec="seconds"),
@@ -187,16 +196,18 @@ def main() -> int:
     tmp.replace(args.out)
 
     med = summary["median_updates_per_s"]
-    heads = "".join(f" ours ({label} build) ÷ it |" for label in builds)
+    heads = "".join(f" ours ({label} build, same threads) ÷ it |" for label in builds)
     print(f"| implementation | updates/s (median of {args.rounds}) |{heads} (median [min, max] of rounds)")
     print("|---|---|" + "---|" * len(builds))
     for label in builds:
-        print(f"| ours, {label} build (bench_nn BM_Td3Update, 1 thread) | {med[f'ours_{label}']:.1f} |" + " |" * len(builds))
+        for n in args.threads:
+            print(f"| ours, {label} build (bench_nn BM_Td3Update), {n} thread{'s' if n > 1 else ''} | "
+                  f"{med[f'ours_{label}_{n}t']:.1f} |" + " |" * len(builds))
     for peer, name in (("torch", "PyTorch"), ("sb3", "SB3 TD3.train")):
         for n in args.threads:
             cells = ""
             for label in builds:
-                ratio = summary["ratios"][f"ours_{label}/{peer}_{n}t"]
+                ratio = summary["ratios"][f"ours_{label}_{n}t/{peer}_{n}t"]
                 cells += f" {ratio['median']:.2f} [{ratio['min']:.2f}, {ratio['max']:.2f}] |"
             print(f"| {name}, {n} thread{'s' if n > 1 else ''} | {med[f'{peer}_{n}t']:.1f} |{cells}")
     if summary["cpu_time_ratios_1_thread"]:
