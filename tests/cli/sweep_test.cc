@@ -126,6 +126,9 @@ TEST_F(SweepTest, TheShippedSweepFilesHoldTheirGrids) {
   ASSERT_EQ(aerl({"sweep", AERL_SOURCE_DIR "/data/sweeps/table1-small.yml", "--list"}).code, 0) << log();
   const std::string small = log();
   EXPECT_EQ(std::count(small.begin(), small.end(), '\n'), 2 * 5 * 3);
+  ASSERT_EQ(aerl({"sweep", AERL_SOURCE_DIR "/data/sweeps/readings.yml", "--list"}).code, 0) << log();
+  const std::string readings = log();
+  EXPECT_EQ(std::count(readings.begin(), readings.end(), '\n'), 2 * 4 * 3) << "2 tasks, 4 readings, 3 seeds";
 }
 
 }  // namespace

@@ -1,0 +1,18 @@
+# AERL(TD3)'s open readings on two early-terminating tasks, 3 seeds, one budget for every variant:
+# how a stopped individual ranks (stopped_last) and how a stopped child counts in Algorithm 1's
+# `increase` (against the elites' whole fitness, or with same_step_poor against the best elite's
+# return at the step it stopped). The shipped preset is `aerl-td3`.
+# 24 runs of 200k steps; an estimated 50 minutes each on one core of the 2-core Intel AVX-512 machine
+# (~65 gradient updates/s), so about 10 hours with two jobs. Sessions may share it: finished runs are
+# skipped, interrupted ones resume from their snapshots.
+# Run: aerl sweep data/sweeps/readings.yml (or one shard per machine: --shard i/n, i from 0).
+root: runs/readings
+envs: [LunarLanderContinuous-v3, BipedalWalker-v3]
+algos:
+  - aerl-td3
+  - {name: aerl-td3-rank-by-return, algo: aerl-td3, set: [stopped_last=false]}
+  - {name: aerl-td3-same-step-poor, algo: aerl-td3, set: [same_step_poor=true]}
+  - {name: aerl-td3-rank-by-return-same-step-poor, algo: aerl-td3, set: [stopped_last=false, same_step_poor=true]}
+seeds: 3
+steps: 200000
+eval_every: 10000
