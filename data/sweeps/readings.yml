@@ -2,9 +2,10 @@
 # how a stopped individual ranks (stopped_last) and how a stopped child counts in Algorithm 1's
 # `increase` (against the elites' whole fitness, or with same_step_poor against the best elite's
 # return at the step it stopped). The shipped preset is `aerl-td3`.
-# 24 runs of 200k steps; an estimated 50 minutes each on one core of the 2-core Intel AVX-512 machine
-# (~65 gradient updates/s), so about 10 hours with two jobs. Sessions may share it: finished runs are
-# skipped, interrupted ones resume from their snapshots.
+# 24 runs of 200k steps; about 45 minutes each with two jobs on the 2-core Intel AVX-512 machine
+# (measured: 40k steps in 4 minutes, the first 25k without updates, then ~67 steps/s a run), so
+# about 9 hours in all. Sessions may share it: finished runs are skipped, interrupted ones resume
+# from their snapshots.
 # Run: aerl sweep data/sweeps/readings.yml (or one shard per machine: --shard i/n, i from 0).
 root: runs/readings
 envs: [LunarLanderContinuous-v3, BipedalWalker-v3]
