@@ -5,7 +5,8 @@ Runs bench_nn's TD3 and DDPG updates and the bare sgemm in the default build (Op
 chosen at run time) and in a native build (Eigen's own products compiled with -march=native),
 one thread each, with OPENBLAS_CORETYPE and OPENBLAS_L2_SIZE unset as on a user's machine, and
 the default build again with OPENBLAS_CORETYPE as this machine forces it (if it does; Haswell
-otherwise): one run of each in turn per round, medians over rounds. Prints the ratios default ÷ native and writes them to OUT/builds.json.
+otherwise): one run of each in turn per round, medians over rounds. Prints the ratios default ÷
+native and writes them to OUT/builds.json.
 """
 
 import argparse

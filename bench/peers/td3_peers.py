@@ -1,9 +1,9 @@
 """TD3 updates per second of ours (bench_nn's BM_Td3Update) beside the same update in PyTorch and
 Stable-Baselines3's TD3 train step, all on the CPU, measured in one run: each round times ours
 (each build given) at each thread count, then PyTorch at each, then SB3 at each, one after
-another, and the ratios (ours ÷ peer at the same thread count) are taken within a round, so that a change of the machine's load between rounds
-cancels. Rates are per wall second; per CPU second too for one thread, which a loaded machine
-disturbs less. Writes one JSON document (rounds, medians, ratios, load averages, builds,
+another, and the ratios (ours ÷ peer at the same thread count) are taken within a round, so that
+a change of the machine's load between rounds cancels. Rates are per wall second; per CPU second
+too for one thread, which a loaded machine disturbs less. Writes one JSON document (rounds, medians, ratios, load averages, builds,
 versions) and prints a Markdown table.
 
 Run through `./run.sh peers` (which makes the venv and passes --bench-nn, --machine and --out)."""
