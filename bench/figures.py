@@ -98,6 +98,7 @@ def peer_rows(directory: Path) -> list:
 
 
 def main() -> int:
+    """Parses the directory, prints the table and writes figures.md."""
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("directory", type=Path, help="bench/results/<machine>/")
     args = parser.parse_args()
