@@ -3,6 +3,7 @@
 #include "core/compute.h"
 #include "core/data_dir.h"
 #include "run/build_info.h"
+#include "run/git_revision.h"
 
 namespace aerl::cli {
 

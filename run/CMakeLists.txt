@@ -2,19 +2,20 @@
 # directory's files; reading runs for reports, their statistics, figures' data and pages. The only
 # library that wires algorithms to envs.
 
-# Facts of this build for config.json; refreshed whenever CMake configures (run.sh does so each build).
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-                WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" OUTPUT_VARIABLE AERL_GIT_REVISION
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT AERL_GIT_REVISION)
-  set(AERL_GIT_REVISION "unknown")
-endif()
+# Facts of this build for config.json, written when CMake configures; the revision, which changes
+# without a configure, at every build.
 if(AERL_NATIVE)
   set(AERL_NATIVE_BOOL true)
 else()
   set(AERL_NATIVE_BOOL false)
 endif()
 configure_file(build_info.h.in "${PROJECT_BINARY_DIR}/generated/run/build_info.h" @ONLY)
+set(AERL_GIT_REVISION_HEADER "${PROJECT_BINARY_DIR}/generated/run/git_revision.h")
+add_custom_target(aerl_git_revision
+  COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DTEMPLATE=${CMAKE_CURRENT_SOURCE_DIR}/git_revision.h.in"
+          "-DOUTPUT=${AERL_GIT_REVISION_HEADER}" -P "${PROJECT_SOURCE_DIR}/cmake/WriteGitRevision.cmake"
+  BYPRODUCTS "${AERL_GIT_REVISION_HEADER}"
+  VERBATIM)
 
 add_library(aerl_run
   bootstrap.cc
@@ -40,4 +41,5 @@ add_library(aerl_run
   training.cc
 )
 target_include_directories(aerl_run PUBLIC "${PROJECT_BINARY_DIR}/generated")
+add_dependencies(aerl_run aerl_git_revision)
 target_link_libraries(aerl_run PUBLIC aerl_algos aerl_envs nlohmann_json::nlohmann_json)

@@ -11,6 +11,7 @@
 #include "core/compute.h"
 #include "core/data_dir.h"
 #include "run/build_info.h"
+#include "run/git_revision.h"
 #include "run/run_dir.h"
 
 namespace aerl {

@@ -7,7 +7,7 @@
 # about 9 hours in all. Sessions may share it: finished runs are skipped, interrupted ones resume
 # from their snapshots.
 # Run: aerl sweep data/sweeps/readings.yml (or one shard per machine: --shard i/n, i from 0).
-root: runs/readings
+root: data/results/readings
 envs: [LunarLanderContinuous-v3, BipedalWalker-v3]
 algos:
   - aerl-td3
