@@ -54,8 +54,9 @@ void add_report_command(CLI::App& app) {
       "Runs are grouped by environment, algorithm, configuration and budget; runs of one algorithm configured\n"
       "differently are labelled with the keys whose values differ among them. The final evaluation is\n"
       "progress.csv's last row (5 episodes without noise), marked when that row is short of or past the\n"
-      "budget; ± is the population std over seeds; population steps saved is the share early termination\n"
-      "saved of what the population's evaluations would have taken.\n"
+      "budget; the last quarter's evaluations are each run's mean over its rows past 3/4 of the budget\n"
+      "(steadier than one evaluation); ± is the population std over seeds; population steps saved is the\n"
+      "share early termination saved of what the population's evaluations would have taken.\n"
       "With --out: Table 1 adds the interquartile mean with a 95% percentile bootstrap interval (" +
       std::to_string(bootstrap.resamples) + "\nresamples, seed " + std::to_string(bootstrap.seed) +
       ") and the paper's and the RL Baselines3 Zoo's scores (data/reference/); the figures\n"

@@ -68,7 +68,7 @@ std::vector<std::string> variant_labels(const std::vector<RunRecord>& runs) {
 ReportRow make_row(const std::vector<const RunRecord*>& members) {
   const RunRecord& first = *members.front();
   ReportRow row{.env = first.env, .algo = first.algo, .budget = first.budget, .runs = members};
-  std::vector<double> finals, bests, walls;
+  std::vector<double> finals, lates, bests, walls;
   StepAccount steps;
   for (const RunRecord* r : members) {
     double best = -std::numeric_limits<double>::infinity();
@@ -76,11 +76,13 @@ ReportRow make_row(const std::vector<const RunRecord*>& members) {
     const ProgressRow& last = r->progress.back();
     row.seeds.push_back({r->seed, last.eval_mean, last.steps, sigma_path(r->generations)});
     finals.push_back(last.eval_mean);
+    lates.push_back(late_evaluation(r->progress, first.budget));
     bests.push_back(best);
     walls.push_back(last.wall_s);
     steps += r->steps;
   }
   row.final_eval = mean_std(finals);
+  row.late_eval = mean_std(lates);
   row.best_eval_mean = mean_std(bests).mean;
   row.wall_s_mean = mean_std(walls).mean;
   if (first.population) row.saved_fraction = steps.saved_fraction();
@@ -88,6 +90,18 @@ ReportRow make_row(const std::vector<const RunRecord*>& members) {
 }
 
 }  // namespace
+
+double late_evaluation(const std::vector<ProgressRow>& progress, long budget) {
+  double sum = 0.0;
+  long count = 0;
+  for (const ProgressRow& p : progress) {
+    if (4 * p.steps > 3 * budget) {
+      sum += p.eval_mean;
+      ++count;
+    }
+  }
+  return count == 0 ? progress.back().eval_mean : sum / static_cast<double>(count);
+}
 
 std::string budget_text(long steps) {
   if (steps == 0) return "0";
@@ -147,7 +161,7 @@ std::vector<ReportRow> group_runs(const std::vector<RunRecord>& runs) {
 
 TextTable runs_table(const std::vector<ReportRow>& rows) {
   TextTable table{{"env", "algorithm", "budget", "final evaluation by seed", "mean ± std over seeds",
-                   "best evaluation, mean", "wall s, mean", "population steps saved",
+                   "last quarter's evaluations, mean ± std over seeds", "best evaluation, mean", "wall s, mean", "population steps saved",
                    "σ by seed: first → last [min, max], generations (increases)"}};
   for (const ReportRow& row : rows) {
     std::string by_seed, sigma;
@@ -164,6 +178,7 @@ TextTable runs_table(const std::vector<ReportRow>& rows) {
     }
     table.rows.push_back({row.env, row.label, budget_text(row.budget), by_seed,
                           format("%.1f ± %.1f", row.final_eval.mean, row.final_eval.std),
+                          format("%.1f ± %.1f", row.late_eval.mean, row.late_eval.std),
                           format("%.1f", row.best_eval_mean), format("%.0f", row.wall_s_mean),
                           row.saved_fraction ? format("%.1f%%", 100.0 * *row.saved_fraction) : "–",
                           sigma.empty() ? "–" : sigma});

@@ -40,6 +40,10 @@ struct SeedResult {
   std::optional<SigmaPath> sigma;  ///< σ's path (AERL only).
 };
 
+/// The mean of a run's evaluations in the last quarter of `budget` (steps > 3/4 of it), or its
+/// last evaluation if none is there (an unfinished run). `progress` must not be empty.
+double late_evaluation(const std::vector<ProgressRow>& progress, long budget);
+
 /// The runs of one environment, algorithm variant and budget.
 struct ReportRow {
   std::string env;    ///< Environment id.
@@ -51,6 +55,8 @@ struct ReportRow {
   std::vector<SeedResult> seeds;    ///< By seed, ascending.
   MeanStd final_eval;               ///< Over seeds (ddof 0).
   double best_eval_mean = 0.0;      ///< Mean over seeds of each run's best evaluation.
+  /// Over seeds (ddof 0) of each run's late_evaluation: steadier than one final evaluation.
+  MeanStd late_eval;
   double wall_s_mean = 0.0;         ///< Mean wall-clock seconds.
   /// Share of the population's steps early termination saved, summed over seeds (none for the
   /// RL baselines).
@@ -65,8 +71,8 @@ struct ReportRow {
 std::vector<ReportRow> group_runs(const std::vector<RunRecord>& runs);
 
 /// The rows as a table: env, algorithm, budget, each seed's final evaluation (flagged when it is
-/// not a number, or its steps are short of or past the budget), mean ± std, best evaluation, wall-clock, population
-/// steps saved and each seed's σ path.
+/// not a number, or its steps are short of or past the budget), mean ± std, the last quarter's
+/// mean ± std, best evaluation, wall-clock, population steps saved and each seed's σ path.
 TextTable runs_table(const std::vector<ReportRow>& rows);
 
 /// runs_table as Markdown.

@@ -98,6 +98,13 @@ TEST_F(TrainingTest, EveryAlgorithmStopsAtExactlyItsBudget) {
   }
 }
 
+TEST(ReportTest, TheLateEvaluationAveragesTheBudgetsLastQuarter) {
+  auto at = [](long steps, double mean) { return ProgressRow{.steps = steps, .eval_mean = mean}; };
+  EXPECT_DOUBLE_EQ(late_evaluation({at(250, 1), at(500, 2), at(750, 4), at(800, 8), at(1000, 16)}, 1000), 12.0)
+      << "750 is not past three quarters";
+  EXPECT_DOUBLE_EQ(late_evaluation({at(100, 1), at(200, 3)}, 1000), 3.0) << "an unfinished run: its last evaluation";
+}
+
 TEST_F(TrainingTest, ReportGroupsSeedsAndTellsVariantsApart) {
   const TrainSummary a = tiny("td3", 0), b = tiny("td3", 1), v = tiny("td3", 5, {"gamma=0.5"});
   const std::vector<ReportRow> rows = group_runs(collect_runs({dir_}));
@@ -112,6 +119,8 @@ TEST_F(TrainingTest, ReportGroupsSeedsAndTellsVariantsApart) {
   expect_csv_value(same.final_eval.mean, (a.result.final_eval_mean + b.result.final_eval_mean) / 2);
   expect_csv_value(same.final_eval.std, std::abs(a.result.final_eval_mean - b.result.final_eval_mean) / 2,
                    same.final_eval.mean);
+  expect_csv_value(same.late_eval.mean, (late_evaluation(read_run(a.dir).progress, 1000) +
+                                         late_evaluation(read_run(b.dir).progress, 1000)) / 2);
   EXPECT_FALSE(same.saved_fraction.has_value());
   expect_csv_value(other.seeds.front().final_eval, v.result.final_eval_mean);
   const std::string table = markdown_table(rows);
