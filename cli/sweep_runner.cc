@@ -116,15 +116,26 @@ void SweepRunner::reap(std::vector<RunningJob>& running, const std::atomic<bool>
 void SweepRunner::run_here(const std::atomic<bool>& stop) {
   std::vector<RunningJob> running;
   std::size_t next = 0;
-  while ((next < jobs_.size() && !stop.load()) || !running.empty()) {
-    while (!stop.load() && static_cast<int>(running.size()) < options_.jobs) {
-      const auto job = next_runnable(next);
-      if (!job) break;
-      announce(job->first, job->second);
-      running.push_back(spawn(job->first, job->second));
+  try {
+    while ((next < jobs_.size() && !stop.load()) || !running.empty()) {
+      while (!stop.load() && static_cast<int>(running.size()) < options_.jobs) {
+        const auto job = next_runnable(next);
+        if (!job) break;
+        announce(job->first, job->second);
+        running.push_back(spawn(job->first, job->second));
+      }
+      reap(running, stop);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    reap(running, stop);
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  } catch (...) {
+    // The sweep cannot go on (a run that cannot start, a directory that cannot be read): the runs
+    // under way stop at their next snapshot, as on SIGINT, rather than being killed with it.
+    for (RunningJob& r : running) r.child->send(SIGINT);
+    for (RunningJob& r : running) {
+      finish(r.index, r.child->wait(),
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - r.started).count(), "");
+    }
+    throw;
   }
 }
 

@@ -91,6 +91,8 @@ void ChildProcess::send(int signal) const {
   if (!exit_) ::kill(pid_, signal);
 }
 
-std::filesystem::path this_program() { return std::filesystem::read_symlink("/proc/self/exe"); }
+// Not the link's target: a rebuild or reinstall replaces that file while a sweep runs, and the
+// target then reads "PATH (deleted)". The link itself still opens the file this process runs.
+std::filesystem::path this_program() { return "/proc/self/exe"; }
 
 }  // namespace aerl

@@ -47,7 +47,9 @@ class ChildProcess {
   std::optional<ChildExit> exit_;
 };
 
-/// The path of the running program (to start another instance of it).
+/// A path that starts another instance of the running program: the very file this process
+/// runs, even once a rebuild has replaced or deleted it (Linux's /proc/self/exe), so that every run
+/// of a sweep uses the build the sweep began with.
 std::filesystem::path this_program();
 
 }  // namespace aerl

@@ -56,6 +56,16 @@ TEST_F(SweepTest, AnInterruptedSweepResumesItsRunsWhereTheyStopped) {
   EXPECT_NE(log().find(kRuns[2] + std::string("\tto start")), std::string::npos) << log();
 }
 
+TEST_F(SweepTest, ItsRunsStartEvenOnceARebuildHasReplacedTheProgram) {
+  const fs::path program = dir_ / "aerl";
+  fs::copy_file(AERL_BINARY, program);
+  ChildProcess sweep(program, {"sweep", file_.string(), "--jobs", "1", "--no-report"}, {}, dir_ / "log.txt");
+  while (!fs::exists(root_ / kRuns[0] / "config.json")) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  fs::remove(program);  // as a relink does: the running file is unlinked, a new one written
+  EXPECT_EQ(sweep.wait().code, 0) << log();
+  EXPECT_NE(log().find("done: 4 finished"), std::string::npos) << log();
+}
+
 TEST_F(SweepTest, ShardsSplitTheJobsAndARunOfAnotherConfigurationIsRefused) {
   ASSERT_EQ(aerl({"sweep", file_.string(), "--shard", "1/2", "--no-report"}).code, 0) << log();
   EXPECT_FALSE(fs::exists(root_ / kRuns[0])) << "shard 1/2 runs jobs 1 and 3 (from 0)";
