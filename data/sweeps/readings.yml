@@ -9,7 +9,7 @@
 # Decided, by a rule written before the runs were in: per task, each variant's mean over seeds of
 # its runs' last-quarter evaluations (aerl report's column; one final evaluation swings by ±100 on
 # LunarLander); a variant replaces the shipped readings only if it beats them on both tasks, and of
-# several such the one with the largest summed margin wins; σ's path (no run above 10) and the
+# several such the one with the largest summed margin wins; σ's path (its range) and the
 # population steps saved are reported beside it.
 # Run: aerl sweep data/sweeps/readings.yml (or one shard per machine: --shard i/n, i from 0).
 root: data/results/readings
