@@ -161,7 +161,8 @@ std::vector<ReportRow> group_runs(const std::vector<RunRecord>& runs) {
 
 TextTable runs_table(const std::vector<ReportRow>& rows) {
   TextTable table{{"env", "algorithm", "budget", "final evaluation by seed", "mean ± std over seeds",
-                   "last quarter's evaluations, mean ± std over seeds", "best evaluation, mean", "wall s, mean", "population steps saved",
+                   "last quarter's evaluations, mean ± std over seeds", "best evaluation, mean",
+                   "wall s, mean", "population steps saved",
                    "σ by seed: first → last [min, max], generations (increases)"}};
   for (const ReportRow& row : rows) {
     std::string by_seed, sigma;
