@@ -2,6 +2,9 @@
 # how a stopped individual ranks (stopped_last) and how a stopped child counts in Algorithm 1's
 # `increase` (against the elites' whole fitness, or with same_step_poor against the best elite's
 # return at the step it stopped). The shipped preset is `aerl-td3`.
+# The second task is AntBulletEnv-v0: BipedalWalker-v3, first chosen, learned nothing in 130-140k
+# steps of seed 0 under either reading tried (every evaluation in [-173, -65], a walker that falls
+# at once: data/results/readings-bipedalwalker/), so 200k steps of it could not tell readings apart.
 # 24 runs of 200k steps; about 45 minutes each with two jobs on the 2-core Intel AVX-512 machine
 # (measured: 40k steps in 4 minutes, the first 25k without updates, then ~67 steps/s a run), so
 # about 9 hours in all. Sessions may share it: finished runs are skipped, interrupted ones resume
@@ -13,7 +16,7 @@
 # population steps saved are reported beside it.
 # Run: aerl sweep data/sweeps/readings.yml (or one shard per machine: --shard i/n, i from 0).
 root: data/results/readings
-envs: [LunarLanderContinuous-v3, BipedalWalker-v3]
+envs: [LunarLanderContinuous-v3, AntBulletEnv-v0]
 algos:
   - aerl-td3
   - {name: aerl-td3-rank-by-return, algo: aerl-td3, set: [stopped_last=false]}
