@@ -80,14 +80,14 @@ std::vector<std::uint64_t> seeds(const YAML::Node& node, const fs::path& file) {
   return out;
 }
 
-long budget(const YAML::Node& node, const std::string& env, const fs::path& file) {
-  if (!node) fail(file, "steps is missing");
+// The count `key` gives env: one number for every env, or a map of env to number.
+long per_env_count(const YAML::Node& node, const std::string& env, const fs::path& file, const std::string& key) {
   // (A YAML::Node assigned to copies into the node it refers to: two names, no assignment.)
   const YAML::Node per_env = node.IsMap() ? node[env] : YAML::Node();
-  if (node.IsMap() && !per_env) fail(file, "steps gives no budget for " + env);
-  const long steps = scalar<long>(node.IsMap() ? per_env : node, file, "steps");
-  if (steps < 1) fail(file, "steps must be ≥ 1 (" + env + ")");
-  return steps;
+  if (node.IsMap() && !per_env) fail(file, key + " gives no value for " + env);
+  const long count = scalar<long>(node.IsMap() ? per_env : node, file, key);
+  if (count < 1) fail(file, key + " must be ≥ 1 (" + env + ")");
+  return count;
 }
 
 }  // namespace
@@ -111,8 +111,7 @@ Sweep read_sweep(const fs::path& file) {
   const std::vector<std::string> envs = strings(root["envs"], file, "envs");
   if (envs.empty()) fail(file, "envs must be a non-empty list");
   const std::vector<Entry> algos = entries(root["algos"], file);
-  const long eval_every = root["eval_every"] ? scalar<long>(root["eval_every"], file, "eval_every") : 0;
-  if (root["eval_every"] && eval_every < 1) fail(file, "eval_every must be ≥ 1");
+  if (!root["steps"]) fail(file, "steps is missing");
   const std::vector<std::string> common = strings(root["set"], file, "set");
   std::set<std::string> labels;
   for (const Entry& e : algos) {
@@ -123,8 +122,8 @@ Sweep read_sweep(const fs::path& file) {
     for (const std::string& env : envs) {
       for (const Entry& e : algos) {
         SweepJob job{.label = e.label,
-                     .spec = {.algo = e.algo, .env = env, .seed = seed, .steps = budget(root["steps"], env, file),
-                              .eval_every = eval_every, .overrides = common}};
+                     .spec = {.algo = e.algo, .env = env, .seed = seed, .steps = per_env_count(root["steps"], env, file, "steps"),
+                              .eval_every = root["eval_every"] ? per_env_count(root["eval_every"], env, file, "eval_every") : 0, .overrides = common}};
         job.spec.overrides.insert(job.spec.overrides.end(), e.overrides.begin(), e.overrides.end());
         job.dir = sweep.root / (e.label + "-" + env + "-s" + std::to_string(seed));
         try {

@@ -85,7 +85,9 @@ TEST_F(SweepTest, BadSweepFilesAreRefusedBeforeAnythingRuns) {
       {"root: r\nenvs: [Pendulm-v1]\nalgos: [td3]\nseeds: 1\nsteps: 100\n", "job td3-Pendulm-v1-s0"},
       {"root: r\nenvs: [Pendulum-v1]\nalgos: [td3, td3]\nseeds: 1\nsteps: 100\n", "two algos entries are labelled 'td3'"},
       {"root: r\nenvs: [Pendulum-v1]\nalgos: [td3]\nseeds: 1\nsteps: {HalfCheetahBulletEnv-v0: 5}\n",
-       "steps gives no budget for Pendulum-v1"},
+       "steps gives no value for Pendulum-v1"},
+      {"root: r\nenvs: [Pendulum-v1]\nalgos: [td3]\nseeds: 1\nsteps: 100\neval_every: {MountainCarContinuous-v0: 5}\n",
+       "eval_every gives no value for Pendulum-v1"},
       {"root: r\nenvs: [Pendulum-v1]\nalgos: [td3]\nseeds: 1\nsteps: 100\nset: [gama=0.9]\n", "gama"},
       {"root: r\nenvs: [Pendulum-v1]\nalgos: [td3]\nseeds: 1\nstep: 100\n", "unknown key 'step'"},
       {"root: r\nenvs: [Pendulum-v1]\nalgos: [td3]\nseeds: [1, 1]\nsteps: 100\n", "seeds repeat a seed"},
@@ -101,6 +103,24 @@ TEST_F(SweepTest, BadSweepFilesAreRefusedBeforeAnythingRuns) {
   EXPECT_NE(log().find("not found"), std::string::npos) << log();
 }
 
+TEST_F(SweepTest, StepsAndEvaluationsMayBeGivenEnvByEnv) {
+  std::ofstream(file_) << "root: " << root_.string()
+                       << "\nenvs: [Pendulum-v1, MountainCarContinuous-v0]\nalgos: [td3]\nseeds: 1\n"
+                          "steps: {Pendulum-v1: 1000, MountainCarContinuous-v0: 600}\n"
+                          "eval_every: {Pendulum-v1: 500, MountainCarContinuous-v0: 300}\n"
+                          "set: [random_steps=100, learning_starts=100, 'actor_hidden=[8]', 'critic_hidden=[8]', "
+                          "batch_size=8]\n";
+  ASSERT_EQ(aerl({"sweep", file_.string(), "--no-report"}).code, 0) << log();
+  const auto evaluated_at = [&](const char* run) {
+    std::istringstream rows(slurp(root_ / run / "progress.csv"));
+    std::string row, steps;
+    std::getline(rows, row);  // the header
+    while (std::getline(rows, row)) steps += row.substr(0, row.find(',')) + " ";
+    return steps;
+  };
+  EXPECT_EQ(evaluated_at("td3-Pendulum-v1-s0"), "500 1000 ");
+  EXPECT_EQ(evaluated_at("td3-MountainCarContinuous-v0-s0"), "300 600 ");
+}
 
 TEST_F(SweepTest, CompareKeepsFinishedRunsAndRefusesDuplicatesAndOtherConfigurations) {
   const fs::path out = dir_ / "compare";
@@ -139,6 +159,9 @@ TEST_F(SweepTest, TheShippedSweepFilesHoldTheirGrids) {
   ASSERT_EQ(aerl({"sweep", AERL_SOURCE_DIR "/data/sweeps/readings.yml", "--list"}).code, 0) << log();
   const std::string readings = log();
   EXPECT_EQ(std::count(readings.begin(), readings.end(), '\n'), 2 * 4 * 3) << "2 tasks, 4 readings, 3 seeds";
+  ASSERT_EQ(aerl({"sweep", AERL_SOURCE_DIR "/data/sweeps/learning.yml", "--list"}).code, 0) << log();
+  const std::string learning = log();
+  EXPECT_EQ(std::count(learning.begin(), learning.end(), '\n'), 2 * 5 * 3) << "2 tasks, 5 algorithms, 3 seeds";
 }
 
 }  // namespace
