@@ -131,9 +131,14 @@ std::vector<RunRecord> collect_runs(const std::vector<fs::path>& paths) {
     if (!fs::is_directory(p)) throw std::runtime_error("'" + p.string() + "' is neither a run directory nor a directory of runs");
     std::vector<fs::path> dirs;
     for (const auto& entry : fs::directory_iterator(p)) {
-      if (entry.is_directory() && holds_run(entry.path())) dirs.push_back(entry.path());
+      if (!entry.is_directory() || !holds_run(entry.path())) continue;
+      if (has_evaluation(entry.path())) {
+        dirs.push_back(entry.path());
+      } else {
+        std::fprintf(stderr, "report: '%s' left out: no evaluation yet\n", entry.path().c_str());
+      }
     }
-    if (dirs.empty()) throw std::runtime_error("'" + p.string() + "' holds no run (no */progress.csv)");
+    if (dirs.empty()) throw std::runtime_error("'" + p.string() + "' holds no evaluated run (no */progress.csv with a row)");
     std::sort(dirs.begin(), dirs.end());
     for (const fs::path& d : dirs) add(d);
   }

@@ -155,6 +155,12 @@ void RunDir::save_checkpoints(const Mlp& actor, const std::string& env_id, bool 
 
 bool holds_run(const fs::path& dir) { return fs::exists(dir / kProgressFile); }
 
+bool has_evaluation(const fs::path& dir) {
+  std::ifstream in(dir / kProgressFile);
+  std::string header, row;
+  return std::getline(in, header) && std::getline(in, row) && !row.empty();
+}
+
 std::optional<RunStatus> read_status(const fs::path& dir) {
   std::ifstream in(dir / kStateFile);
   if (!in) return std::nullopt;

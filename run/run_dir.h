@@ -93,6 +93,9 @@ class RunDir {
 /// True when `dir` holds a run (its progress.csv).
 bool holds_run(const std::filesystem::path& dir);
 
+/// True when `dir`'s progress.csv has a row: the run has made its first evaluation.
+bool has_evaluation(const std::filesystem::path& dir);
+
 /// A run's state as its state.json records it.
 struct RunStatus {
   RunState state = RunState::running;  ///< The recorded state.

@@ -128,5 +128,17 @@ TEST_F(TrainingTest, ReportGroupsSeedsAndTellsVariantsApart) {
   EXPECT_THROW(collect_runs({dir_ / "absent"}), std::runtime_error);
 }
 
+TEST_F(TrainingTest, AReportLeavesOutARunThatHasNotEvaluatedYet) {
+  tiny("td3", 0);
+  fs::create_directories(dir_ / "just-started");
+  std::ofstream(dir_ / "just-started" / "progress.csv") << "steps,episodes,wall_s\n";
+  const std::vector<RunRecord> runs = collect_runs({dir_});
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].algo, "td3");
+  EXPECT_THROW(collect_runs({dir_ / "just-started"}), std::runtime_error) << "named, it is an error";
+  fs::remove_all(runs[0].dir);
+  EXPECT_THROW(collect_runs({dir_}), std::runtime_error) << "no evaluated run at all";
+}
+
 }  // namespace
 }  // namespace aerl
