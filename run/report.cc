@@ -130,15 +130,21 @@ std::vector<RunRecord> collect_runs(const std::vector<fs::path>& paths) {
     }
     if (!fs::is_directory(p)) throw std::runtime_error("'" + p.string() + "' is neither a run directory nor a directory of runs");
     std::vector<fs::path> dirs;
+    long unevaluated = 0;
     for (const auto& entry : fs::directory_iterator(p)) {
       if (!entry.is_directory() || !holds_run(entry.path())) continue;
       if (has_evaluation(entry.path())) {
         dirs.push_back(entry.path());
       } else {
         std::fprintf(stderr, "report: '%s' left out: no evaluation yet\n", entry.path().c_str());
+        ++unevaluated;
       }
     }
-    if (dirs.empty()) throw std::runtime_error("'" + p.string() + "' holds no evaluated run (no */progress.csv with a row)");
+    if (dirs.empty() && unevaluated > 0) {
+      throw std::runtime_error("'" + p.string() + "' holds no run with an evaluation yet (" + std::to_string(unevaluated) +
+                               " without)");
+    }
+    if (dirs.empty()) throw std::runtime_error("'" + p.string() + "' holds no run (no */progress.csv)");
     std::sort(dirs.begin(), dirs.end());
     for (const fs::path& d : dirs) add(d);
   }

@@ -137,7 +137,13 @@ TEST_F(TrainingTest, AReportLeavesOutARunThatHasNotEvaluatedYet) {
   EXPECT_EQ(runs[0].algo, "td3");
   EXPECT_THROW(collect_runs({dir_ / "just-started"}), std::runtime_error) << "named, it is an error";
   fs::remove_all(runs[0].dir);
-  EXPECT_THROW(collect_runs({dir_}), std::runtime_error) << "no evaluated run at all";
+  try {
+    collect_runs({dir_});
+    ADD_FAILURE() << "no run with an evaluation: an error";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("holds no run with an evaluation yet (1 without)"), std::string::npos)
+        << error.what();
+  }
 }
 
 }  // namespace
