@@ -19,8 +19,9 @@ namespace aerl {
 std::string budget_text(long steps);
 
 /// Every run under `paths`: each is a run directory or a directory of run directories (those
-/// read in name order; one that has made no evaluation yet is left out, said on stderr). Throws std::runtime_error naming a path that is neither, or a run that
-/// cannot be read; std::invalid_argument naming a run reached twice.
+/// read in name order; one that has made no evaluation yet is left out, said on stderr). Throws
+/// std::runtime_error naming a path that is neither, a run that cannot be read, or a directory
+/// none of whose runs has evaluated; std::invalid_argument naming a run reached twice.
 std::vector<RunRecord> collect_runs(const std::vector<std::filesystem::path>& paths);
 
 /// σ over one run's generations.

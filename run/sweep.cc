@@ -121,9 +121,11 @@ Sweep read_sweep(const fs::path& file) {
   for (const std::uint64_t seed : seeds(root["seeds"], file)) {
     for (const std::string& env : envs) {
       for (const Entry& e : algos) {
+        const long steps = per_env_count(root["steps"], env, file, "steps");
+        const long eval_every = root["eval_every"] ? per_env_count(root["eval_every"], env, file, "eval_every") : 0;
         SweepJob job{.label = e.label,
-                     .spec = {.algo = e.algo, .env = env, .seed = seed, .steps = per_env_count(root["steps"], env, file, "steps"),
-                              .eval_every = root["eval_every"] ? per_env_count(root["eval_every"], env, file, "eval_every") : 0, .overrides = common}};
+                     .spec = {.algo = e.algo, .env = env, .seed = seed, .steps = steps, .eval_every = eval_every,
+                              .overrides = common}};
         job.spec.overrides.insert(job.spec.overrides.end(), e.overrides.begin(), e.overrides.end());
         job.dir = sweep.root / (e.label + "-" + env + "-s" + std::to_string(seed));
         try {
