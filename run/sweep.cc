@@ -120,9 +120,9 @@ Sweep read_sweep(const fs::path& file) {
   }
   for (const std::uint64_t seed : seeds(root["seeds"], file)) {
     for (const std::string& env : envs) {
+      const long steps = per_env_count(root["steps"], env, file, "steps");
+      const long eval_every = root["eval_every"] ? per_env_count(root["eval_every"], env, file, "eval_every") : 0;
       for (const Entry& e : algos) {
-        const long steps = per_env_count(root["steps"], env, file, "steps");
-        const long eval_every = root["eval_every"] ? per_env_count(root["eval_every"], env, file, "eval_every") : 0;
         SweepJob job{.label = e.label,
                      .spec = {.algo = e.algo, .env = env, .seed = seed, .steps = steps, .eval_every = eval_every,
                               .overrides = common}};

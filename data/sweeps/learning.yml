@@ -1,7 +1,8 @@
 # The README's learning tables: the five algorithms with their shipped presets, 3 seeds, one budget
 # per task for every algorithm, an evaluation (5 episodes without noise) every eval_every steps.
 # Both tasks run without early termination (Section 4.3), so none of the readings that
-# data/sweeps/readings.yml decides changes them; LunarLanderContinuous-v3 joins this file once it has.
+# data/sweeps/readings.yml decides changes them; LunarLanderContinuous-v3 joins this file once
+# those are decided.
 # Its root is committed like the readings' (config.json, progress.csv, sigma.csv, state.json,
 # train.log of each run), so that the tables can be checked and the sweep can go on elsewhere.
 # Run: aerl sweep data/sweeps/learning.yml, then

@@ -7,8 +7,8 @@
 # at once: data/results/readings-bipedalwalker/), so 200k steps of it could not tell readings apart.
 # 24 runs of 200k steps; 49–55 minutes each with two jobs on the 2-core Intel AVX-512 machine
 # (measured on LunarLander seed 0: 2920–3321 s; the first 25k steps without updates take under a
-# minute, then 61–75 steps/s a run), so about 10 hours in all. Sessions may share it: finished runs are skipped, interrupted ones resume
-# from their snapshots.
+# minute, then 61–75 steps/s a run), so about 10 hours in all. Sessions may share it: finished
+# runs are skipped, interrupted ones resume from their snapshots.
 # Decided, by a rule written before the runs were in: per task, each variant's mean over seeds of
 # its runs' last-quarter evaluations (aerl report's column; one final evaluation swings by ±100 on
 # LunarLander); a variant replaces the shipped readings only if it beats them on both tasks, and of
