@@ -36,10 +36,11 @@ envs:
   MountainCarContinuous-v0:
     early_termination: false
     # Sparse reward: a child is "not poor" only once it reaches the goal, which perturbations
-    # do only at sigma >= 0.5; with l = 0.5 Algorithm 1 first bisects down toward 0.5 instead
-    # of 0 (README, MountainCar).
-    sigma_init: 1.0
-    sigma_upper_init: 2.0
+    # do at sigma >= 0.5 (about once in 30-100 children up to sigma 16) and not below 0.25;
+    # until then Algorithm 1 bisects from 16 down toward l = 0.5, 13 generations at >= 0.5
+    # (from 1: 8), then halves (README, MountainCar).
+    sigma_init: 16.0
+    sigma_upper_init: 32.0
     sigma_lower_init: 0.5
   HopperBulletEnv-v0:
     early_termination: false
