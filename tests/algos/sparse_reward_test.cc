@@ -58,8 +58,12 @@ TEST(SparseRewardTest, PerturbationsReachTheGoalOnlyAtLargeSigma) {
     for (double sigma : {0.1, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0}) {
       const int hits = children_reaching_the_goal(algo, sigma, 100);
       std::printf("%s, sigma %5.2f: %d of 1000 children reach the goal\n", algo, sigma, hits);
-      if (sigma <= 0.1) EXPECT_LE(hits, 2) << algo << " at sigma " << sigma;
-      if (sigma >= 0.5) EXPECT_GE(hits, 5) << algo << " at sigma " << sigma;
+      if (sigma <= 0.1) {
+        EXPECT_LE(hits, 2) << algo << " at sigma " << sigma;
+      }
+      if (sigma >= 0.5) {
+        EXPECT_GE(hits, 5) << algo << " at sigma " << sigma;
+      }
     }
   }
 }
