@@ -22,7 +22,7 @@ add_subdirectory(torch)
 
 # aerl_add_test(NAME SOURCES ... LIBS ... LABELS ...): a test program whose tests ctest
 # discovers at run time, with the README's labels (unit, cli, learning, slow); the default test
-# command leaves `slow` out. Learning tests may take up to 30 minutes each.
+# command leaves `slow` out. Learning tests may take up to 30 minutes each, slow ones 60.
 function(aerl_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT T_LABELS)
@@ -31,7 +31,9 @@ function(aerl_add_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   set(timeout 300)
-  if("learning" IN_LIST T_LABELS)
+  if("slow" IN_LIST T_LABELS)
+    set(timeout 3600)
+  elseif("learning" IN_LIST T_LABELS)
     set(timeout 1800)
   endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT ${timeout})
