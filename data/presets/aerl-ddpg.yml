@@ -36,7 +36,7 @@ envs:
   MountainCarContinuous-v0:
     early_termination: false
     # Sparse reward: a child is "not poor" only once it reaches the goal, which perturbations
-    # do at sigma >= 0.5 (about once in 30-100 children up to sigma 16) and not below 0.25;
+    # do at sigma >= 0.5 (about once in 30-150 children up to sigma 16) and not at 0.1;
     # until then Algorithm 1 bisects from 16 down toward l = 0.5, 13 generations at >= 0.5
     # (from 1: 8), then halves (README, MountainCar).
     sigma_init: 16.0
