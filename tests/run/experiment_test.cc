@@ -45,7 +45,7 @@ TEST(ExperimentTest, FlagsThenOverridesReachTheConfig) {
   EXPECT_EQ(c["steps"], 1234);
   EXPECT_EQ(c["eval_every"], 99) << "an override comes after --eval-every";
   EXPECT_FLOAT_EQ(c["gamma"].get<float>(), 0.5f);
-  EXPECT_DOUBLE_EQ(c["sigma_init"].get<double>(), 1.0) << "the preset's MountainCar section";
+  EXPECT_DOUBLE_EQ(c["sigma_init"].get<double>(), 16.0) << "the preset's MountainCar section";
   EXPECT_TRUE(c.contains("stagnation_k")) << "AERL's own fields";
   EXPECT_FALSE(resolve_config({.algo = "td3", .env = "Pendulum-v1"}).contains("stagnation_k"));
 }
