@@ -33,11 +33,9 @@ using learning::train;
 constexpr const char* kEnv = "MountainCarContinuous-v0";
 constexpr long kBudget = 300'000;
 
-// Children of the initial population of `algo` on MountainCar (seed 0) that reach the goal
-// (return > 0: the goal's +100 outweighs any action cost) out of `per_parent` children of
-// each of its individuals at strength `sigma`.
-int children_reaching_the_goal(const std::string& algo, double sigma, int per_parent) {
-  Experiment x = make_experiment({.algo = algo, .env = kEnv, .seed = 0});
+// Children of the individuals of `x`'s initial population that reach the goal (return > 0: the
+// goal's +100 outweighs any action cost) out of `per_parent` children of each at strength `sigma`.
+int children_reaching_the_goal(Experiment& x, double sigma, int per_parent) {
   const auto& population = dynamic_cast<const EvolutionaryAlgorithm&>(*x.algorithm).population();
   Rng noise(0, static_cast<std::uint64_t>(std::lround(sigma * 100)));
   int hits = 0;
@@ -55,8 +53,9 @@ int children_reaching_the_goal(const std::string& algo, double sigma, int per_pa
 
 TEST(SparseRewardTest, PerturbationsReachTheGoalOnlyAtLargeSigma) {
   for (const char* algo : {"aerl-td3", "aerl-ddpg"}) {
+    Experiment x = make_experiment({.algo = algo, .env = kEnv, .seed = 0});
     for (double sigma : {0.1, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0}) {
-      const int hits = children_reaching_the_goal(algo, sigma, 100);
+      const int hits = children_reaching_the_goal(x, sigma, 100);
       std::printf("%s, sigma %5.2f: %d of 1000 children reach the goal\n", algo, sigma, hits);
       if (sigma <= 0.1) {
         EXPECT_LE(hits, 2) << algo << " at sigma " << sigma;
