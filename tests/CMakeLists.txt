@@ -22,7 +22,9 @@ add_subdirectory(torch)
 
 # aerl_add_test(NAME SOURCES ... LIBS ... LABELS ...): a test program whose tests ctest
 # discovers at run time, with the README's labels (unit, cli, learning, slow); the default test
-# command leaves `slow` out. Learning tests may take up to 30 minutes each, slow ones 60.
+# command leaves `slow` out. Learning tests may take up to 30 minutes each, slow ones 3 hours
+# (three LunarLander runs of 200k steps: about 45 minutes on the AMD EPYC machine, 2.5 hours on
+# the Intel one).
 function(aerl_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT T_LABELS)
@@ -32,7 +34,7 @@ function(aerl_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   set(timeout 300)
   if("slow" IN_LIST T_LABELS)
-    set(timeout 3600)
+    set(timeout 10800)
   elseif("learning" IN_LIST T_LABELS)
     set(timeout 1800)
   endif()
@@ -68,6 +70,7 @@ aerl_add_test(run_test
   LIBS aerl_run LABELS unit)
 aerl_add_test(learning_test SOURCES algos/learning_test.cc LIBS aerl_run LABELS learning)
 aerl_add_test(sparse_reward_test SOURCES algos/sparse_reward_test.cc LIBS aerl_run LABELS learning slow)
+aerl_add_test(lunarlander_learning_test SOURCES algos/lunarlander_learning_test.cc LIBS aerl_run LABELS learning slow)
 aerl_add_test(cli_test SOURCES cli/cli_test.cc LIBS aerl_core nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(cli_test PRIVATE AERL_BINARY="$<TARGET_FILE:aerl>")
 add_dependencies(cli_test aerl)

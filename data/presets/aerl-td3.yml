@@ -4,13 +4,14 @@
 #   stagnation_k 10 (K); min_steps m = 100 for Ant, LunarLander, BipedalWalker, 200 for Swimmer, 50
 #   otherwise; no early termination for Hopper, Walker2d, MountainCarContinuous and Pendulum.
 #   Population 10 with ERL's elite fractions; sigma starts at 0.1 with u = 1, l = 0 and is first
-#   adapted after the first evaluated generation; a child is "poor" when its fitness (partial
-#   if stopped: stopped_is_poor false) < f_e - 0.5 |f_e| (sign-safe "half of the elites'
-#   fitness"); the RL actor's evaluation uses its exploration noise, feeds avg and is never
-#   stopped (rl_early_termination false); one gradient update per environment step of each
-#   iteration; random start steps are not used (learning_starts only); a stopped evaluation
-#   ranks below every finished one in selection (stopped_last). README, LunarLander, gives the
-#   runs behind these three choices.
+#   adapted after the first evaluated generation; a child is "poor" when its fitness < f_e -
+#   0.5 |f_e| (sign-safe "half of the elites' fitness"), a stopped child when its partial return
+#   is below that fraction of the best elite's return at the step it stopped (same_step_poor;
+#   stopped_is_poor false); the RL actor's evaluation uses its exploration noise, feeds avg and
+#   is never stopped (rl_early_termination false); one gradient update per environment step of
+#   each iteration; random start steps are not used (learning_starts only); a stopped evaluation
+#   ranks below every finished one in selection (stopped_last). README, LunarLander and "The
+#   readings, decided", gives the runs behind these choices.
 base: td3
 
 defaults:
@@ -28,13 +29,18 @@ defaults:
   sigma_lower_init: 0.0
   poor_fraction: 0.5
   stopped_is_poor: false
+  same_step_poor: true
 
 envs:
   # Section 4.3: no early termination on these.
+  # same_step_poor is inert where no evaluation stops; these two keep the reading their
+  # committed runs (data/results/learning, mountaincar-sigma, pendulum-small) were made with.
   Pendulum-v1:
     early_termination: false
+    same_step_poor: false
   MountainCarContinuous-v0:
     early_termination: false
+    same_step_poor: false
     # Sparse reward: a child is "not poor" only once it reaches the goal, which perturbations
     # do at sigma >= 0.5 (about once in 30-150 children up to sigma 16) and not at 0.1;
     # until then Algorithm 1 bisects from 16 down toward l = 0.5, 13 generations at >= 0.5

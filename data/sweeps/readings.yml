@@ -7,19 +7,26 @@
 # at once: data/results/readings-bipedalwalker/), so 200k steps of it could not tell readings apart.
 # 24 runs of 200k steps; 49–55 minutes each with two jobs on the 2-core Intel AVX-512 machine
 # (measured on LunarLander seed 0: 2920–3321 s; the first 25k steps without updates take under a
-# minute, then 61–75 steps/s a run), so about 10 hours in all. Sessions may share it: finished
-# runs are skipped, interrupted ones resume from their snapshots.
+# minute, then 61–75 steps/s a run), 19–22 minutes on the 2-core AMD EPYC one (1118–1327 s).
+# Seeds 0 and 1 of LunarLander and seed 0 of Ant were made on the first, the rest on the second
+# (config.json's compute.kernels: SkylakeX or Zen; a seed's run differs between them). Sessions
+# may share it: finished runs are skipped, interrupted ones resume from their snapshots (which
+# git does not keep: on another machine an unfinished run starts again).
 # Decided, by a rule written before the runs were in: per task, each variant's mean over seeds of
 # its runs' last-quarter evaluations (aerl report's column; one final evaluation swings by ±100 on
 # LunarLander); a variant replaces the shipped readings only if it beats them on both tasks, and of
 # several such the one with the largest summed margin wins; σ's path (its range) and the
 # population steps saved are reported beside it.
+# Decided (README, "The readings, decided"): same_step_poor, by +38.1 on LunarLander and +23.5
+# on Ant; stopped_last=false alone beat the old readings by +1.0 and +12.6; both together lost
+# on LunarLander.
 # Run: aerl sweep data/sweeps/readings.yml (or one shard per machine: --shard i/n, i from 0).
 root: data/results/readings
 envs: [LunarLanderContinuous-v3, AntBulletEnv-v0]
+# Each entry pins both readings: `aerl-td3` is the preset as it was before the decision.
 algos:
-  - aerl-td3
-  - {name: aerl-td3-rank-by-return, algo: aerl-td3, set: [stopped_last=false]}
+  - {name: aerl-td3, algo: aerl-td3, set: [same_step_poor=false]}
+  - {name: aerl-td3-rank-by-return, algo: aerl-td3, set: [stopped_last=false, same_step_poor=false]}
   - {name: aerl-td3-same-step-poor, algo: aerl-td3, set: [same_step_poor=true]}
   - {name: aerl-td3-rank-by-return-same-step-poor, algo: aerl-td3, set: [stopped_last=false, same_step_poor=true]}
 seeds: 3

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "tests/algos/learning_run.h"
 
 namespace aerl {
@@ -24,6 +27,15 @@ TEST(LearningTest, DdpgLearnsPendulumIn20kSteps) {
 // that it solves the task within the budget: its best evaluation.
 TEST(LearningTest, AerlTd3SolvesPendulumIn30kSteps) {
   EXPECT_GE(learning::run("aerl-td3", "Pendulum-v1", 30'000).best_eval_mean, -250.0);
+}
+
+// Algorithm 2 on (m = 50) with the readings shipped for early-terminating tasks (same_step_poor;
+// the Pendulum preset keeps the reading its committed runs were made with): about two thirds of
+// the population's steps saved, and the task still solved within the budget. Seeds 0, 1, 2 gave
+// best evaluations -96.3, -97.5 and -74.7 (finals -121.8, -147.9, -825.8; 63–66% saved).
+TEST(LearningTest, AerlTd3WithEarlyTerminationSolvesPendulumIn30kSteps) {
+  const std::vector<std::string> early_termination{"early_termination=true", "same_step_poor=true"};
+  EXPECT_GE(learning::run("aerl-td3", "Pendulum-v1", 30'000, early_termination).best_eval_mean, -250.0);
 }
 
 // ERL's best individual is chosen on one episode each generation, so its final evaluation varies

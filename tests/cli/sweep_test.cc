@@ -165,6 +165,9 @@ TEST_F(SweepTest, TheShippedSweepFilesHoldTheirGrids) {
   ASSERT_EQ(aerl({"sweep", AERL_SOURCE_DIR "/data/sweeps/mountaincar-sigma.yml", "--list"}).code, 0) << log();
   const std::string sigma = log();
   EXPECT_EQ(std::count(sigma.begin(), sigma.end(), '\n'), 2 * 5) << "2 schedules, 5 seeds";
+  ASSERT_EQ(aerl({"sweep", AERL_SOURCE_DIR "/data/sweeps/sigma.yml", "--list"}).code, 0) << log();
+  const std::string schedules = log();
+  EXPECT_EQ(std::count(schedules.begin(), schedules.end(), '\n'), 2 * 3 * 3) << "2 tasks, 3 schedules, 3 seeds";
 }
 
 }  // namespace
