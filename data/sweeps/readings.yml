@@ -19,7 +19,7 @@
 # population steps saved are reported beside it.
 # Decided (README, "The readings, decided"): same_step_poor, by +38.1 on LunarLander and +23.5
 # on Ant; stopped_last=false alone beat the old readings by +1.0 and +12.6; both together lost
-# on LunarLander.
+# on both.
 # Run: aerl sweep data/sweeps/readings.yml (or one shard per machine: --shard i/n, i from 0).
 root: data/results/readings
 envs: [LunarLanderContinuous-v3, AntBulletEnv-v0]
