@@ -1,6 +1,7 @@
 // AERL(TD3) with early termination as shipped, on LunarLanderContinuous-v3 (ctest labels
-// `learning` and `slow`, about an hour): the readings data/sweeps/readings.yml decided, three
-// seeds at that sweep's budget and evaluations. Its final evaluation swings by ±100 between
+// `learning` and `slow`; from the sweep's run times, about 45 minutes on the AMD EPYC machine
+// and 2.5 hours on the Intel one): the readings data/sweeps/readings.yml decided, three seeds at
+// that sweep's budget and evaluations. Its final evaluation swings by ±100 between
 // evaluations (a lander that touches down gets +100, one that hovers to the time limit does
 // not), so the mean over seeds of each run's best evaluation is asserted.
 
@@ -16,8 +17,9 @@ namespace {
 // These are the sweep's same_step_poor runs (README, "The readings, decided"): best evaluations
 // -7.8, 217.5 and 116.8, mean 108.8 (seeds 0 and 1 made with OpenBLAS's SkylakeX kernels, seed 2
 // with its Zen ones; another machine draws other runs). The floor is 108.8 below that mean, about
-// two standard deviations of a three-seed mean at the seeds' spread (std 92); a policy that
-// crashes scores -100 to -300, the readings shipped before reached 16.5 (45.6, -27.1, 31.1).
+// two standard deviations of a three-seed mean at the seeds' spread (std 92); the sweep's
+// evaluations before any update (10k and 20k steps) scored -123 to -285, and the readings
+// shipped before reached 16.5 (45.6, -27.1, 31.1).
 TEST(LunarLanderLearningTest, AerlTd3WithEarlyTerminationLands) {
   double best = 0;
   for (std::uint64_t seed = 0; seed < 3; ++seed) {
