@@ -161,7 +161,7 @@ TEST_F(SweepTest, TheShippedSweepFilesHoldTheirGrids) {
   EXPECT_EQ(std::count(readings.begin(), readings.end(), '\n'), 2 * 4 * 3) << "2 tasks, 4 readings, 3 seeds";
   ASSERT_EQ(aerl({"sweep", AERL_SOURCE_DIR "/data/sweeps/learning.yml", "--list"}).code, 0) << log();
   const std::string learning = log();
-  EXPECT_EQ(std::count(learning.begin(), learning.end(), '\n'), 2 * 5 * 3) << "2 tasks, 5 algorithms, 3 seeds";
+  EXPECT_EQ(std::count(learning.begin(), learning.end(), '\n'), 3 * 5 * 3) << "3 tasks, 5 algorithms, 3 seeds";
   ASSERT_EQ(aerl({"sweep", AERL_SOURCE_DIR "/data/sweeps/mountaincar-sigma.yml", "--list"}).code, 0) << log();
   const std::string sigma = log();
   EXPECT_EQ(std::count(sigma.begin(), sigma.end(), '\n'), 2 * 5) << "2 schedules, 5 seeds";
