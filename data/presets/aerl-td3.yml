@@ -3,8 +3,9 @@
 # AERL's own from Section 4.3, and our readings where the paper is silent:
 #   stagnation_k 10 (K); min_steps m = 100 for Ant, LunarLander, BipedalWalker, 200 for Swimmer, 50
 #   otherwise; no early termination for Hopper, Walker2d, MountainCarContinuous and Pendulum.
-#   Population 10 with ERL's elite fractions; sigma starts at 0.1 with u = 1, l = 0 and is first
-#   adapted after the first evaluated generation; a child is "poor" when its fitness < f_e -
+#   Population 10 with ERL's elite fractions; sigma starts at 0.1 with u = 1, l = 0 (at 0.01 with
+#   u = 0.1 on Ant and LunarLander, at 16 on MountainCar) and is first adapted after the first
+#   evaluated generation; a child is "poor" when its fitness < f_e -
 #   0.5 |f_e| (sign-safe "half of the elites' fitness"), a stopped child when its partial return
 #   is below that fraction of the best elite's return at the step it stopped (same_step_poor;
 #   stopped_is_poor false); the RL actor's evaluation uses its exploration noise, feeds avg and
@@ -54,12 +55,19 @@ envs:
   Walker2DBulletEnv-v0:
     early_termination: false
     elite_fraction: 0.2
-  # m = 100 (Section 4.3).
+  # m = 100 (Section 4.3). On these two sigma starts at 0.01 with u = 0.1, l = 0, decided by
+  # data/sweeps/sigma.yml (3 seeds each; README, "The sigma schedule, decided").
   AntBulletEnv-v0:
     min_steps: 100
     elite_fraction: 0.3
+    sigma_init: 0.01
+    sigma_upper_init: 0.1
+    sigma_lower_init: 0.0
   LunarLanderContinuous-v3:
     min_steps: 100
+    sigma_init: 0.01
+    sigma_upper_init: 0.1
+    sigma_lower_init: 0.0
   BipedalWalker-v3:
     min_steps: 100
   BipedalWalkerHardcore-v3:

@@ -23,12 +23,13 @@
 # Run: aerl sweep data/sweeps/readings.yml (or one shard per machine: --shard i/n, i from 0).
 root: data/results/readings
 envs: [LunarLanderContinuous-v3, AntBulletEnv-v0]
-# Each entry pins both readings: `aerl-td3` is the preset as it was before the decision.
+# Each entry pins both readings and the σ schedule the runs were made with (σ0 = 0.1, u = 1, l = 0,
+# the preset's until data/sweeps/sigma.yml decided): `aerl-td3` is the preset as it was before.
 algos:
-  - {name: aerl-td3, algo: aerl-td3, set: [same_step_poor=false]}
-  - {name: aerl-td3-rank-by-return, algo: aerl-td3, set: [stopped_last=false, same_step_poor=false]}
-  - {name: aerl-td3-same-step-poor, algo: aerl-td3, set: [same_step_poor=true]}
-  - {name: aerl-td3-rank-by-return-same-step-poor, algo: aerl-td3, set: [stopped_last=false, same_step_poor=true]}
+  - {name: aerl-td3, algo: aerl-td3, set: [same_step_poor=false, sigma_init=0.1, sigma_upper_init=1, sigma_lower_init=0]}
+  - {name: aerl-td3-rank-by-return, algo: aerl-td3, set: [stopped_last=false, same_step_poor=false, sigma_init=0.1, sigma_upper_init=1, sigma_lower_init=0]}
+  - {name: aerl-td3-same-step-poor, algo: aerl-td3, set: [same_step_poor=true, sigma_init=0.1, sigma_upper_init=1, sigma_lower_init=0]}
+  - {name: aerl-td3-rank-by-return-same-step-poor, algo: aerl-td3, set: [stopped_last=false, same_step_poor=true, sigma_init=0.1, sigma_upper_init=1, sigma_lower_init=0]}
 seeds: 3
 steps: 200000
 eval_every: 10000
