@@ -5,13 +5,13 @@
 #   otherwise; no early termination for Hopper, Walker2d, MountainCarContinuous and Pendulum.
 #   Population 10 with ERL's elite fractions; sigma starts at 0.1 with u = 1, l = 0 (at 0.01 with
 #   u = 0.1 on Ant and LunarLander, at 16 on MountainCar) and is first adapted after the first
-#   evaluated generation; a child is "poor" when its fitness < f_e -
-#   0.5 |f_e| (sign-safe "half of the elites' fitness"), a stopped child when its partial return
-#   is below that fraction of the best elite's return at the step it stopped (same_step_poor;
-#   stopped_is_poor false); the RL actor's evaluation uses its exploration noise, feeds avg and
-#   is never stopped (rl_early_termination false); one gradient update per environment step of
-#   each iteration; random start steps are not used (learning_starts only); a stopped evaluation
-#   ranks below every finished one in selection (stopped_last). README, LunarLander and "The
+#   evaluated generation; a child is "poor" when its fitness < f_e - 0.5 |f_e| (sign-safe "half
+#   of the elites' fitness"), a stopped child when its partial return is below that fraction
+#   of the best elite's return at the step it stopped (same_step_poor; stopped_is_poor false);
+#   the RL actor's evaluation uses its exploration noise, feeds avg and is never stopped
+#   (rl_early_termination false); one gradient update per environment step of each iteration;
+#   random start steps are not used (learning_starts only); a stopped evaluation ranks below
+#   every finished one in selection (stopped_last). README, LunarLander and "The
 #   readings, decided", gives the runs behind these choices.
 base: td3
 

@@ -1,9 +1,10 @@
 # AERL(TD3)'s σ schedule on the two early-terminating tasks of data/sweeps/readings.yml, with the
 # readings it decided (same_step_poor, shipped since): σ0 = 0.1, u = 1, l = 0 (shipped until this
-# sweep; its entry `aerl-td3` pins it) beside a tenth and ten times that start (u = 10 σ0, l = 0 each), 3 seeds, 200k steps, the readings'
-# evaluations. The paper gives no σ0, u or l. The shipped schedule's runs are the readings
-# sweep's same_step_poor runs (copied; a sweep skips a finished run of its own configuration),
-# so 12 runs are new: 1082–1302 s each with two jobs on the 2-core AMD EPYC machine (all 12 made there).
+# sweep; its entry `aerl-td3` pins it) beside a tenth and ten times that start (u = 10 σ0, l = 0
+# each), 3 seeds, 200k steps, the readings' evaluations. The paper gives no σ0, u or l. The
+# shipped schedule's runs are the readings sweep's same_step_poor runs (copied; a sweep skips a
+# finished run of its own configuration), so 12 runs are new: 1082–1302 s each with two jobs on
+# the 2-core AMD EPYC machine (all 12 were made there).
 # Decided, by a rule written before the runs: as the readings' — per task, each schedule's mean
 # over seeds of its runs' last-quarter evaluations (aerl report's column); a schedule replaces
 # the shipped one on these tasks only if it beats it on both, and of two such the one with the
