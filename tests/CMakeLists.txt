@@ -23,7 +23,7 @@ add_subdirectory(torch)
 # aerl_add_test(NAME SOURCES ... LIBS ... LABELS ...): a test program whose tests ctest
 # discovers at run time, with the README's labels (unit, cli, learning, slow); the default test
 # command leaves `slow` out. Learning tests may take up to 30 minutes each, slow ones 3 hours
-# (three LunarLander runs of 200k steps: about 45 minutes on the AMD EPYC machine, 2.5 hours on
+# (three LunarLander runs of 200k steps: 41 minutes on the AMD EPYC machine, about 2.5 hours on
 # the Intel one).
 function(aerl_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})

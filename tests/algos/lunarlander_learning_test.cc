@@ -1,6 +1,6 @@
 // AERL(TD3) with early termination as shipped, on LunarLanderContinuous-v3 (ctest labels
-// `learning` and `slow`; from the sweeps' run times, about 45 minutes on the AMD EPYC machine
-// and 2.5 hours on the Intel one): the readings data/sweeps/readings.yml decided and the σ
+// `learning` and `slow`; 41 minutes measured on the AMD EPYC machine, about 2.5 hours on the
+// Intel one from the sweeps' run times): the readings data/sweeps/readings.yml decided and the σ
 // schedule data/sweeps/sigma.yml decided, three seeds at those sweeps' budget and evaluations.
 // Its final evaluation swings by ±100 between evaluations (a lander that touches down gets +100,
 // one that hovers to the time limit does not), so the mean over seeds of each run's best
