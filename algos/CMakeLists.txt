@@ -1,4 +1,4 @@
-# aerl_algos: the learning algorithms (DDPG, TD3, ERL, AERL); they name no environment.
+# aerl_algos: the learning algorithms (DDPG, TD3, SAC, PPO, ERL, AERL); they name no environment.
 add_library(aerl_algos
   actor_critic.cc
   aerl.cc
@@ -9,6 +9,7 @@ add_library(aerl_algos
   evolution.cc
   off_policy.cc
   presets.cc
+  sac.cc
   td3.cc
 )
 target_link_libraries(aerl_algos PUBLIC aerl_core yaml-cpp nlohmann_json::nlohmann_json)

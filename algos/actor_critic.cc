@@ -56,17 +56,18 @@ ConfigFields ActorCriticConfig::fields() {
 }
 
 ActorCritic::ActorCritic(int obs_dim, int act_dim, const ActorCriticConfig& config,
-                         int critic_count, Rng rng)
+                         int critic_count, Rng rng, ActorOutput output)
     : obs_dim_(obs_dim),
       act_dim_(act_dim),
+      has_target_actor_(output.target),
       rng_(rng),
-      actor_(spec_of(obs_dim, config.actor_hidden, act_dim, config.actor_activation,
-                     OutputActivation::tanh, config.actor_layer_norm)),
-      target_actor_(actor_.spec()),
+      actor_(spec_of(obs_dim, config.actor_hidden, output.rows > 0 ? output.rows : act_dim,
+                     config.actor_activation, output.activation, config.actor_layer_norm)),
+      target_actor_(output.target ? actor_.spec() : MlpSpec{{1, 1}}),
       actor_opt_(actor_.parameter_count(), AdamConfig{.learning_rate = config.actor_lr}) {
   config.validate();
   actor_.init(rng_, config.final_layer_scale);
-  hard_copy(target_actor_, actor_);
+  if (has_target_actor_) hard_copy(target_actor_, actor_);
   const MlpSpec critic_spec =
       spec_of(obs_dim + act_dim, config.critic_hidden, 1, config.critic_activation,
               OutputActivation::linear, config.critic_layer_norm);
@@ -135,7 +136,8 @@ bool ActorCritic::parallel_critics(long batch) const {
 }
 
 const Eigen::RowVectorXf& ActorCritic::targets(const TransitionBatch& batch,
-                                               const Matrix& next_action) {
+                                               const Matrix& next_action,
+                                               const Eigen::RowVectorXf* bonus) {
   const Matrix& input = critic_input(batch.next_obs, next_action, target_input_);
   const ConstMatrixMap in(input.data(), input.rows(), input.cols());
   const int count = critic_count();
@@ -143,6 +145,7 @@ const Eigen::RowVectorXf& ActorCritic::targets(const TransitionBatch& batch,
   for (int i = 0; i < count; ++i) target_q_[i] = target_critics_[i].forward(in);
   y_ = target_q_[0];
   for (int i = 1; i < count; ++i) y_ = y_.cwiseMin(target_q_[i]);
+  if (bonus != nullptr) y_ += *bonus;
   y_ = batch.reward + base_config().gamma * batch.not_done.cwiseProduct(y_);
   return y_;
 }
@@ -157,23 +160,24 @@ void ActorCritic::critic_forwards(const TransitionBatch& batch) {
   }
 }
 
-void ActorCritic::critic_regressions(const Eigen::RowVectorXf& y) {
+void ActorCritic::critic_regressions(const Eigen::RowVectorXf& y, float scale) {
   const int n = static_cast<int>(y.size());
   const int count = critic_count();
 #pragma omp parallel for num_threads(std::min(threads(), count)) if (parallel_critics(n))
   for (int i = 0; i < count; ++i) {
     Mlp& critic = critics_[i];
-    // d/dq of mean((q − y)²).
-    critic_dq_[i] = (2.0f / static_cast<float>(n)) * (critic_q_[i] - y);
+    // d/dq of scale·mean((q − y)²).
+    critic_dq_[i] = (2.0f * scale / static_cast<float>(n)) * (critic_q_[i] - y);
     std::span<float> grads(critic_grads_[i].data(), critic.parameter_count());
     critic.backward(ConstMatrixMap(critic_dq_[i].data(), 1, n), grads);
     critic_opts_[i].step(critic.parameters(), grads);
   }
 }
 
-void ActorCritic::critic_steps(const TransitionBatch& batch, const Eigen::RowVectorXf& y) {
+void ActorCritic::critic_steps(const TransitionBatch& batch, const Eigen::RowVectorXf& y,
+                               float scale) {
   critic_forwards(batch);
-  critic_regressions(y);
+  critic_regressions(y, scale);
 }
 
 void ActorCritic::actor_step(const TransitionBatch& batch) {
@@ -195,7 +199,7 @@ void ActorCritic::actor_step(const TransitionBatch& batch) {
 
 void ActorCritic::soft_update_targets() {
   const float tau = base_config().tau;
-  soft_update(target_actor_, actor_, tau);
+  if (has_target_actor_) soft_update(target_actor_, actor_, tau);
   for (std::size_t i = 0; i < critics_.size(); ++i)
     soft_update(target_critics_[i], critics_[i], tau);
 }
@@ -203,7 +207,8 @@ void ActorCritic::soft_update_targets() {
 void ActorCritic::save(StateWriter& out) const {
   out.section("learner");
   rng_.save(out);
-  for (const Mlp* net : {&actor_, &target_actor_}) out.put(net->parameters());
+  out.put(actor_.parameters());
+  if (has_target_actor_) out.put(target_actor_.parameters());
   for (std::size_t i = 0; i < critics_.size(); ++i) {
     out.put(critics_[i].parameters());
     out.put(target_critics_[i].parameters());
@@ -217,7 +222,8 @@ void ActorCritic::save(StateWriter& out) const {
 void ActorCritic::load(StateReader& in) {
   in.section("learner");
   rng_.load(in);
-  for (Mlp* net : {&actor_, &target_actor_}) in.get(net->parameters());
+  in.get(actor_.parameters());
+  if (has_target_actor_) in.get(target_actor_.parameters());
   for (std::size_t i = 0; i < critics_.size(); ++i) {
     in.get(critics_[i].parameters());
     in.get(target_critics_[i].parameters());

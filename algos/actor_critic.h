@@ -47,7 +47,14 @@ class LearnerDiverged : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Actor, critics, their targets and optimisers, and the update steps DDPG and TD3 share.
+/// The actor's output layer: its rows and nonlinearity, and whether it has a target network.
+struct ActorOutput {
+  int rows = 0;                                          ///< Output rows (0: the action width).
+  OutputActivation activation = OutputActivation::tanh;  ///< Output nonlinearity.
+  bool target = true;  ///< Whether a target actor is kept (DDPG, TD3; not SAC).
+};
+
+/// Actor, critics, their targets and optimisers, and the update steps DDPG, TD3 and SAC share.
 ///
 /// update() is written once here: it samples a minibatch, counts the update and hands it to the
 /// learner's improve(), then checks that the networks stayed finite.
@@ -55,8 +62,11 @@ class ActorCritic {
  public:
   virtual ~ActorCritic() = default;
 
-  /// The deterministic action π(s) in normalised units.
-  void act(std::span<const float> obs, std::span<float> action);
+  /// The deterministic action π(s) in normalised units (policy()'s output).
+  virtual void act(std::span<const float> obs, std::span<float> action);
+  /// The network that acts deterministically, outputs in normalised units: what is evaluated
+  /// and checkpointed (the actor itself for DDPG and TD3).
+  [[nodiscard]] virtual const Mlp& policy() const { return actor_; }
   /// π(s) plus the learner's exploration noise (TD3 clips it to [-1, 1]; DDPG as configured).
   virtual void explore(std::span<const float> obs, std::span<float> action) = 0;
   /// Called at the start of every training episode (resets temporally correlated noise).
@@ -78,8 +88,10 @@ class ActorCritic {
   [[nodiscard]] int critic_count() const { return static_cast<int>(critics_.size()); }
   /// Target critic `i`.
   [[nodiscard]] const Mlp& target_critic(int i) const { return target_critics_[i]; }
-  /// The target actor.
+  /// The target actor (requires has_target_actor()).
   [[nodiscard]] const Mlp& target_actor() const { return target_actor_; }
+  /// Whether the learner keeps a target actor.
+  [[nodiscard]] bool has_target_actor() const { return has_target_actor_; }
   /// Gradient updates made.
   [[nodiscard]] long updates() const { return updates_; }
   /// The shared configuration (held by the learner's own config).
@@ -91,27 +103,39 @@ class ActorCritic {
   void load(StateReader& in);
 
  protected:
-  /// Builds actor and `critic_count` critics with their targets, initialised from `rng`.
-  ActorCritic(int obs_dim, int act_dim, const ActorCriticConfig& config, int critic_count, Rng rng);
+  /// Builds the actor (its output layer as `output` says) and `critic_count` critics with their
+  /// targets, initialised from `rng`.
+  ActorCritic(int obs_dim, int act_dim, const ActorCriticConfig& config, int critic_count, Rng rng,
+              ActorOutput output = {});
 
   /// The learner's own part of update(): `batch` was just sampled and counted (updates() is
   /// already this update's number).
   virtual void improve(const TransitionBatch& batch) = 0;
   /// The target actor's next actions π'(s'), which the learner may change in place.
   Matrix& next_actions(const TransitionBatch& batch);
-  /// Target values y = r + γ·not_done·min_i Q'_i(s', a') for the next actions `next_action`.
-  const Eigen::RowVectorXf& targets(const TransitionBatch& batch, const Matrix& next_action);
+  /// Target values y = r + γ·not_done·(min_i Q'_i(s', a') + b) for the next actions
+  /// `next_action`, with b the per-sample `bonus` when given (SAC's −α·log π(a'|s')), else 0.
+  const Eigen::RowVectorXf& targets(const TransitionBatch& batch, const Matrix& next_action,
+                                    const Eigen::RowVectorXf* bonus = nullptr);
   /// Every critic's Q_i(s, a) on the batch, kept for critic_regressions(); on up to threads()
   /// threads, one critic each.
   void critic_forwards(const TransitionBatch& batch);
-  /// One Adam step of every critic on the MSE between the Q_i(s, a) of critic_forwards() and `y`;
-  /// on up to threads() threads, each on its own network and buffers, with the results they have
-  /// one after another.
-  void critic_regressions(const Eigen::RowVectorXf& y);
-  /// critic_forwards() then critic_regressions(y).
-  void critic_steps(const TransitionBatch& batch, const Eigen::RowVectorXf& y);
+  /// One Adam step of every critic on `scale` times the MSE between the Q_i(s, a) of
+  /// critic_forwards() and `y` (SAC's loss is ½·Σ_i MSE_i); on up to threads() threads, each on
+  /// its own network and buffers, with the results they have one after another.
+  void critic_regressions(const Eigen::RowVectorXf& y, float scale = 1.0f);
+  /// critic_forwards() then critic_regressions(y, scale).
+  void critic_steps(const TransitionBatch& batch, const Eigen::RowVectorXf& y, float scale = 1.0f);
   /// Whether a product of a batch of `batch` through a critic is worth a thread of its own.
   [[nodiscard]] bool worth_a_thread(long batch) const;
+  /// Whether the critics of a batch of `batch` step on threads: only when each has enough work.
+  [[nodiscard]] bool parallel_critics(long batch) const;
+  /// Critic `i`, to differentiate through.
+  [[nodiscard]] Mlp& critic_net(int i) { return critics_[i]; }
+  /// The actor's optimiser.
+  [[nodiscard]] Adam& actor_optimizer() { return actor_opt_; }
+  /// Stacks [s; a] into `into`.
+  const Matrix& critic_input(const Matrix& obs, const Matrix& action, Matrix& into) const;
   /// One Adam step of the actor on −mean Q_0(s, π(s)).
   void actor_step(const TransitionBatch& batch);
   /// Polyak-averages every target network towards its network.
@@ -124,12 +148,8 @@ class ActorCritic {
   [[nodiscard]] Rng& rng() { return rng_; }
 
  private:
-  // Whether the critics of a batch of `batch` step on threads: only when each has enough work.
-  [[nodiscard]] bool parallel_critics(long batch) const;
-  // Stacks [s; a] into `into`.
-  const Matrix& critic_input(const Matrix& obs, const Matrix& action, Matrix& into) const;
-
   int obs_dim_, act_dim_;
+  bool has_target_actor_;
   Rng rng_;
   Mlp actor_, target_actor_;
   std::vector<Mlp> critics_, target_critics_;

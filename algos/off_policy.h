@@ -1,5 +1,5 @@
 #pragma once
-/// @file Training one DDPG or TD3 learner step by step in an environment.
+/// @file Training one DDPG, TD3 or SAC learner step by step in an environment.
 
 #include <memory>
 #include <vector>
@@ -20,7 +20,7 @@ class OffPolicyAlgorithm final : public Algorithm {
   /// Trains `learner` in `env` (which it steps; it must outlive this), seeds from `rng`.
   OffPolicyAlgorithm(std::unique_ptr<ActorCritic> learner, Env& env, Rng rng);
 
-  [[nodiscard]] const Mlp& evaluation_actor() const override { return learner_->actor(); }
+  [[nodiscard]] const Mlp& evaluation_actor() const override { return learner_->policy(); }
   [[nodiscard]] long episodes() const override { return episodes_; }
   [[nodiscard]] std::vector<std::string> log_columns() const override;
   [[nodiscard]] std::vector<double> log_values() const override;

@@ -8,6 +8,7 @@ add_library(aerl_core
   data_dir.cc
   early_termination.cc
   evaluation_order.cc
+  gaussian_head.cc
   env.cc
   mlp.cc
   mlp_policy.cc

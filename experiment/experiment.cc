@@ -9,6 +9,7 @@
 #include "algos/erl.h"
 #include "algos/off_policy.h"
 #include "algos/presets.h"
+#include "algos/sac.h"
 #include "algos/td3.h"
 #include "core/data_dir.h"
 #include "envs/registry.h"
@@ -106,7 +107,7 @@ constexpr AlgorithmEntry entry(const char* name) {
 constexpr AlgorithmEntry kAlgorithmTable[] = {
     entry<Td3, Td3Config, std::monostate>("td3"),  entry<Ddpg, DdpgConfig, std::monostate>("ddpg"),
     entry<Td3, Td3Config, AerlConfig>("aerl-td3"), entry<Ddpg, DdpgConfig, AerlConfig>("aerl-ddpg"),
-    entry<Ddpg, DdpgConfig, ErlConfig>("erl"),
+    entry<Ddpg, DdpgConfig, ErlConfig>("erl"),     entry<Sac, SacConfig, std::monostate>("sac"),
 };
 
 const AlgorithmEntry& find_algorithm(const std::string& name) {

@@ -21,6 +21,16 @@ TEST(LearningTest, DdpgLearnsPendulumIn20kSteps) {
   EXPECT_GE(train("ddpg", "Pendulum-v1", 20'000), -400.0);
 }
 
+// rl-baselines3-zoo's benchmark gives SAC -157.0 ± 88.7 on Pendulum-v1 after 20k steps with the
+// settings of our preset's Pendulum section (learning rate 1e-3): the mean of three seeds' final
+// evaluations must be within one of its standard deviations, ≥ -245.7.
+TEST(LearningTest, SacLearnsPendulumIn20kStepsAsTheZoo) {
+  double sum = 0;
+  for (std::uint64_t seed = 0; seed < 3; ++seed)
+    sum += train("sac", "Pendulum-v1", 20'000, {}, seed);
+  EXPECT_GE(sum / 3, -157.0 - 88.7);
+}
+
 // AERL's evaluated actor is the population's best by one episode each, and on Pendulum its final
 // evaluation swings by seed and by the last bits of the products: seeds 0, 1, 2 gave -1067.9,
 // -369.1 and -152.3 (one or more of five episodes failing; seed 0 gave -198.5 before the products

@@ -57,8 +57,9 @@ std::vector<std::string> run_arguments(const std::string& algo) {
                          "critic_hidden=[16,16]", "batch_size=16"}) {
     args.insert(args.end(), {"--set", kv});
   }
-  if (algo == "td3") args.insert(args.end(), {"--set", "random_steps=200"});
-  if (algo != "td3" && algo != "ddpg") args.insert(args.end(), {"--set", "population_size=4"});
+  if (algo == "td3" || algo == "sac") args.insert(args.end(), {"--set", "random_steps=200"});
+  if (algo != "td3" && algo != "ddpg" && algo != "sac")
+    args.insert(args.end(), {"--set", "population_size=4"});
   if (algo == "aerl-td3") {
     for (const char* kv : {"early_termination=true", "stagnation_k=1", "random_steps=200"})
       args.insert(args.end(), {"--set", kv});
@@ -104,7 +105,7 @@ class ResumeTest : public testing::TempDirTest {
 };
 
 TEST_F(ResumeTest, AKilledRunResumesBitForBitForEveryAlgorithm) {
-  for (const std::string algo : {"td3", "ddpg", "erl", "aerl-td3"}) {
+  for (const std::string algo : {"td3", "ddpg", "sac", "erl", "aerl-td3"}) {
     const fs::path reference = dir_ / (algo + "-reference"), killed = dir_ / (algo + "-killed");
     std::vector<std::string> args = run_arguments(algo);
     std::vector<std::string> into_reference = args, into_killed = args;

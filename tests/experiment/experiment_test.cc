@@ -18,7 +18,7 @@
 namespace aerl {
 namespace {
 
-const std::vector<std::string> kNames{"td3", "ddpg", "aerl-td3", "aerl-ddpg", "erl"};
+const std::vector<std::string> kNames{"td3", "ddpg", "sac", "aerl-td3", "aerl-ddpg", "erl"};
 
 TEST(ExperimentTest, ShippedPresetsResolveForEveryRegisteredEnv) {
   for (const std::string& algo : kNames) {
@@ -60,13 +60,13 @@ TEST(ExperimentTest, BadNamesAndValuesAreRefusedByName) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
   };
-  refused({.algo = "sac", .env = "Pendulum-v1"}, "unknown algorithm 'sac'; expected td3, ddpg");
+  refused({.algo = "sax", .env = "Pendulum-v1"}, "unknown algorithm 'sax'; expected td3, ddpg");
   refused({.algo = "td3", .env = "Nope-v0"}, "unknown environment id 'Nope-v0'");
   refused({.algo = "erl", .env = "Pendulum-v1", .overrides = {"stagnation_k=3"}},
           "unknown key 'stagnation_k'");
   refused({.algo = "aerl-ddpg", .env = "Pendulum-v1", .overrides = {"sigma_init=-1"}},
           "sigma_init is -1");
-  EXPECT_THROW(has_population("sac"), std::invalid_argument);
+  EXPECT_THROW(has_population("sax"), std::invalid_argument);
   EXPECT_TRUE(has_population("erl"));
   EXPECT_FALSE(has_population("ddpg"));
 }
@@ -121,11 +121,11 @@ TEST(ExperimentTest, OneSeedOneRunAnotherSeedAnother) {
 // forward pass, a batch's chunks) and whole evaluations (the population, early termination on),
 // never a part of a sum: a run is the same at any count.
 TEST(ExperimentTest, TheThreadCountDoesNotChangeARun) {
-  for (const std::string algo : {"td3", "ddpg", "aerl-td3", "erl"}) {
+  for (const std::string algo : {"td3", "ddpg", "sac", "aerl-td3", "erl"}) {
     SCOPED_TRACE(algo);
     // A batch of five chunks (4 × 64 + 14 columns) for the learner's products: two per thread.
     std::vector<std::string> overrides{"batch_size=270"};
-    if (algo != "td3" && algo != "ddpg") overrides.push_back("population_size=4");
+    if (has_population(algo)) overrides.push_back("population_size=4");
     if (algo == "aerl-td3")
       overrides.insert(overrides.end(),
                        {"stagnation_k=0", "early_termination=true", "min_steps=20"});

@@ -1,7 +1,8 @@
-// learner_update_dump: builds a TD3 or DDPG learner from a seed and a configuration, makes random
-// minibatches and applies ActorCritic::update(const TransitionBatch&) to them one after another,
-// writing every network's parameters before the first update and after each one, with the batches,
-// as one JSON document. tests/torch/test_learner_updates.py repeats the same updates in PyTorch.
+// learner_update_dump: builds a TD3, DDPG or SAC learner from a seed and a configuration, makes
+// random minibatches and applies ActorCritic::update(const TransitionBatch&) to them one after
+// another, writing every network's parameters before the first update and after each one, with the
+// batches (and SAC's noise draws and log α), as one JSON document.
+// tests/torch/test_learner_updates.py repeats the same updates in PyTorch.
 //   0: success; 2: bad usage or bad input (one line on stderr); 1: an internal error.
 
 #include <CLI/CLI.hpp>
@@ -16,7 +17,9 @@
 #include <vector>
 
 #include "algos/ddpg.h"
+#include "algos/sac.h"
 #include "algos/td3.h"
+#include "core/gaussian_head.h"
 #include "core/mlp.h"
 #include "core/replay_buffer.h"
 #include "core/rng.h"
@@ -35,6 +38,7 @@ struct Options {
   double reward_std = 1.0;
   double terminal_fraction = 0.1;
   std::vector<std::string> overrides;
+  int head = 0;
   std::string out;
 };
 
@@ -64,7 +68,8 @@ Learner make(const Options& o) {
 Learner make_learner(const Options& o) {
   if (o.algo == "td3") return make<aerl::Td3Config, aerl::Td3>(o);
   if (o.algo == "ddpg") return make<aerl::DdpgConfig, aerl::Ddpg>(o);
-  throw std::invalid_argument("unknown --algo '" + o.algo + "'; expected td3 or ddpg");
+  if (o.algo == "sac") return make<aerl::SacConfig, aerl::Sac>(o);
+  throw std::invalid_argument("unknown --algo '" + o.algo + "'; expected td3, ddpg or sac");
 }
 
 ordered_json spec_json(const aerl::MlpSpec& spec) {
@@ -85,10 +90,11 @@ ordered_json parameters_json(const aerl::ActorCritic& l) {
     critics.push_back(floats(l.critic(i).parameters()));
     targets.push_back(floats(l.target_critic(i).parameters()));
   }
-  return {{"actor", floats(l.actor().parameters())},
-          {"target_actor", floats(l.target_actor().parameters())},
-          {"critics", critics},
-          {"target_critics", targets}};
+  ordered_json j{
+      {"actor", floats(l.actor().parameters())}, {"critics", critics}, {"target_critics", targets}};
+  if (l.has_target_actor()) j["target_actor"] = floats(l.target_actor().parameters());
+  if (const auto* sac = dynamic_cast<const aerl::Sac*>(&l)) j["log_alpha"] = sac->log_alpha();
+  return j;
 }
 
 // The columns of `m` (one sample each) as a list of rows.
@@ -122,7 +128,48 @@ ordered_json batch_json(const aerl::TransitionBatch& b) {
           {"not_done", floats({b.not_done.data(), static_cast<std::size_t>(b.not_done.size())})}};
 }
 
+// `n` samples of the Gaussian policy head (core/gaussian_head.h): network outputs [μ; log σ] with
+// log σ partly outside SAC's clamp, noise ε, and SquashedGaussian's actions and log-densities; and
+// the diagonal Gaussian's log-density and entropy at points x around a mean.
+ordered_json head_json(int n, const Options& o) {
+  aerl::Rng rng(o.seed, 2);
+  const auto fill = [&](aerl::Matrix& m, double lo, double hi) {
+    for (float& v : m.reshaped()) v = static_cast<float>(rng.uniform(lo, hi));
+  };
+  aerl::Matrix out(2 * o.act_dim, n), eps(o.act_dim, n), mean(o.act_dim, n), x(o.act_dim, n);
+  // μ in [−1.5, 1.5], log σ in [−30, 30] (both clamps are met) and ε in [−0.3, 0.3]: |u| < 3.7,
+  // where float32 still resolves 1 − tanh²(u) (at saturation it rounds to 0 and log π to the
+  // epsilon's, in any float32 implementation).
+  fill(out, -1.5, 1.5);
+  out.bottomRows(o.act_dim).array() *= 20.0f;
+  fill(eps, -0.3, 0.3);
+  fill(mean, -2, 2);
+  fill(x, -4, 4);
+  Eigen::VectorXf log_std(o.act_dim);
+  for (float& v : log_std) v = static_cast<float>(rng.uniform(-2, 1));
+  aerl::SquashedGaussian head;
+  head.sample(aerl::ConstMatrixMap(out.data(), out.rows(), n), eps);
+  const Eigen::RowVectorXf log_prob = aerl::gaussian_log_prob(mean, log_std, x);
+  return {{"out", samples_json(out)},
+          {"eps", samples_json(eps)},
+          {"action", samples_json(head.action())},
+          {"squashed_log_prob", floats({head.log_prob().data(), static_cast<std::size_t>(n)})},
+          {"mean", samples_json(mean)},
+          {"log_std", floats({log_std.data(), static_cast<std::size_t>(log_std.size())})},
+          {"x", samples_json(x)},
+          {"log_prob", floats({log_prob.data(), static_cast<std::size_t>(n)})},
+          {"entropy", aerl::gaussian_entropy(log_std)}};
+}
+
+void write(const ordered_json& doc, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  out << doc.dump() << '\n';
+  if (!out.flush()) throw std::runtime_error("error writing '" + path + "'");
+}
+
 void run(const Options& o) {
+  if (o.head > 0) return write(head_json(o.head, o), o.out);
   Learner l = make_learner(o);
   aerl::ActorCritic& learner = *l.learner;
   ordered_json doc{{"algo", o.algo},
@@ -140,25 +187,30 @@ void run(const Options& o) {
   for (int k = 0; k < o.updates; ++k) {
     const aerl::TransitionBatch batch = random_batch(n, o, batch_rng);
     learner.update(batch);
-    doc["updates"].push_back({{"batch", batch_json(batch)}, {"after", parameters_json(learner)}});
+    ordered_json update{{"batch", batch_json(batch)}, {"after", parameters_json(learner)}};
+    if (const auto* sac = dynamic_cast<const aerl::Sac*>(&learner))
+      update["noise"] = {samples_json(sac->noise(0)), samples_json(sac->noise(1))};
+    doc["updates"].push_back(update);
   }
-  std::ofstream out(o.out);
-  if (!out) throw std::runtime_error("cannot write '" + o.out + "'");
-  out << doc.dump() << '\n';
-  if (!out.flush()) throw std::runtime_error("error writing '" + o.out + "'");
+  write(doc, o.out);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "learner_update_dump: one TD3 or DDPG learner from a seed and a configuration, updated on\n"
+      "learner_update_dump: one TD3, DDPG or SAC learner from a seed and a configuration, updated "
+      "on\n"
       "random minibatches; writes the parameters before and after each update and the batches\n"
       "(JSON) for the numerical check against PyTorch.",
       "learner_update_dump"};
   app.failure_message(CLI::FailureMessage::simple);
   Options o;
-  app.add_option("--algo", o.algo, "Learner: td3 or ddpg")->required();
+  app.add_option("--algo", o.algo, "Learner: td3, ddpg or sac (required unless --head)");
+  app.add_option("--head", o.head,
+                 "Instead of updates: this many samples of the Gaussian policy head, with "
+                 "--act-dim dimensions")
+      ->check(CLI::PositiveNumber);
   app.add_option("--seed", o.seed, "Seed of the networks' initialisation and of the batches")
       ->capture_default_str();
   app.add_option("--obs-dim", o.obs_dim, "Observation width")
@@ -182,6 +234,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", o.out, "JSON file to write")->required();
   try {
     app.parse(argc, argv);
+    if (o.head == 0 && o.algo.empty()) throw std::invalid_argument("--algo is required");
     run(o);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help

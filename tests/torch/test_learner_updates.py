@@ -30,11 +30,7 @@ check runs with policy_noise = 0, so a' = clip(π'(s'), −1, 1) on both sides (
 clip are the only part of the update left unchecked).
 """
 
-import itertools
-import json
-import os
 import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -42,77 +38,8 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-UNIT_ROUNDOFF = 2.0 ** -24
-ROUNDINGS = 8               # roundings of a parameter itself allowed
-GRADIENT_ERROR_FACTOR = 4   # ours' gradient error relative to PyTorch float32's, at most
-LOOSE = 1e-2                # a bound above this share of its parameter's move is loose
-ACTIVATIONS = {"relu": nn.ReLU, "tanh": nn.Tanh, "elu": nn.ELU}
-
-
-def dump_binary() -> Path:
-    """The learner_update_dump program under test (ctest passes it in AERL_LEARNER_UPDATE_DUMP)."""
-    path = os.environ.get("AERL_LEARNER_UPDATE_DUMP")
-    if not path or not Path(path).is_file():
-        pytest.fail("AERL_LEARNER_UPDATE_DUMP does not name the built learner_update_dump program; run "
-                    "these tests through `./run.sh torch` or ctest")
-    return Path(path)
-
-
-def run_dump(tmp_path: Path, *args: str) -> dict:
-    """Runs learner_update_dump with `args` and returns its JSON document."""
-    out = tmp_path / "updates.json"
-    subprocess.run([str(dump_binary()), *args, "--out", str(out)], check=True, capture_output=True, text=True)
-    return json.loads(out.read_text())
-
-
-def build_mlp(spec: dict, flat, dtype: torch.dtype) -> nn.Sequential:
-    """A torch.nn network of our MlpSpec `spec` holding the parameters `flat` in core/mlp.h's layout
-    (per layer W out×in column-major, b, then a hidden layer's layer-norm gain and shift)."""
-    flat = np.asarray(flat, dtype=np.float32)
-    sizes, modules, offset = spec["sizes"], [], 0
-
-    def take(count):
-        nonlocal offset
-        chunk = torch.from_numpy(flat[offset:offset + count].copy()).to(dtype)
-        offset += count
-        return chunk
-
-    for layer, (n_in, n_out) in enumerate(zip(sizes[:-1], sizes[1:])):
-        linear = nn.Linear(n_in, n_out, dtype=dtype)
-        with torch.no_grad():
-            # Column-major out×in is row-major in×out.
-            linear.weight.copy_(take(n_in * n_out).reshape(n_in, n_out).T)
-            linear.bias.copy_(take(n_out))
-        modules.append(linear)
-        if layer + 2 < len(sizes):
-            if spec["layer_norm"]:
-                norm = nn.LayerNorm(n_out, dtype=dtype)
-                with torch.no_grad():
-                    norm.weight.copy_(take(n_out))
-                    norm.bias.copy_(take(n_out))
-                modules.append(norm)
-            modules.append(ACTIVATIONS[spec["hidden"]]())
-        elif spec["output"] == "tanh":
-            modules.append(nn.Tanh())
-    assert offset == flat.size, f"{flat.size} parameters for a network of {offset}"
-    return nn.Sequential(*modules)
-
-
-def flatten(net: nn.Sequential, grads: bool = False) -> np.ndarray:
-    """The parameters (or, with `grads`, their gradients) of a network made by build_mlp, back in
-    core/mlp.h's layout, as float64."""
-    parts = []
-    for module in net:
-        if isinstance(module, (nn.Linear, nn.LayerNorm)):
-            w, b = (module.weight.grad, module.bias.grad) if grads else (module.weight, module.bias)
-            parts += [w.detach().T.reshape(-1) if isinstance(module, nn.Linear) else w.detach(), b.detach()]
-    return torch.cat(parts).double().numpy()
-
-
-def tensor_index(net: nn.Sequential) -> np.ndarray:
-    """For each entry of the layout of flatten(net), the index of the parameter tensor it is in."""
-    sizes = [p.numel() for p in net.parameters()]
-    return np.repeat(np.arange(len(sizes)), sizes)
+from update_check import (assert_moved, assert_tight, build_mlp, check_updates, dump_binary,
+                          flatten, run_dump)
 
 
 class ReferenceLearner:
@@ -145,13 +72,15 @@ class ReferenceLearner:
         self.gradients = {("actor", 0): []} | {("critics", i): [] for i in range(len(self.critics))}
         self.critic_grad_norms = []  # per update, per critic: the gradient's norm before clipping
         self.soft_updates = []       # the updates that moved the targets
+        self.nets = {("actor", 0): self.actor} | {("critics", i): c for i, c in enumerate(self.critics)}
 
     def tensor(self, rows) -> torch.Tensor:
         """A float32 batch field as a tensor of this learner's dtype (one sample per row)."""
         return torch.tensor(np.asarray(rows, dtype=np.float32)).to(self.dtype)
 
-    def update(self, batch: dict) -> None:
-        """One update on `batch` (the dump's format: lists of samples)."""
+    def update(self, step: dict) -> None:
+        """One update on the dump's update entry `step` (its batch: lists of samples)."""
+        batch = step["batch"]
         self.updates += 1
         s, a, s2 = (self.tensor(batch[k]) for k in ("obs", "action", "next_obs"))
         r, not_done = self.tensor(batch["reward"])[:, None], self.tensor(batch["not_done"])[:, None]
@@ -192,104 +121,14 @@ class ReferenceLearner:
         return out
 
 
-def dump_parameters(params: dict) -> dict:
-    """A dump's parameter object keyed as ReferenceLearner.parameters(), as float64 arrays."""
-    out = {}
-    for name, value in params.items():
-        for i, p in enumerate([value] if name in ("actor", "target_actor") else value):
-            out[(name, i)] = np.asarray(p, dtype=np.float64)
-    return out
-
-
-def adam_steps(p0: np.ndarray, grads: list, lr: float) -> list:
-    """The steps Adam (PyTorch's defaults, in float64) takes from p0 on the gradients `grads`."""
-    beta1, beta2, eps = 0.9, 0.999, 1e-8
-    m, v, steps = np.zeros_like(p0), np.zeros_like(p0), []
-    for t, g in enumerate(grads, start=1):
-        m = beta1 * m + (1 - beta1) * g
-        v = beta2 * v + (1 - beta2) * g * g
-        steps.append(lr / (1 - beta1 ** t) * m / (np.sqrt(v) / np.sqrt(1 - beta2 ** t) + eps))
-    return steps
-
-
-def adam_sensitivity(p0: np.ndarray, grads: list, errors: list, lr: float) -> np.ndarray:
-    """How far, per parameter, the Adam path from p0 moves when each step's gradient is off by up
-    to `errors` (per parameter): the largest change over a grid of offsets in [−error, +error]."""
-    exact = sum(adam_steps(p0, grads, lr))
-    worst = np.zeros_like(p0)
-    for offsets in itertools.product(np.linspace(-1.0, 1.0, 5), repeat=len(grads)):
-        moved = sum(adam_steps(p0, [g + o * e for g, o, e in zip(grads, offsets, errors)], lr))
-        worst = np.maximum(worst, np.abs(moved - exact))
-    return worst
-
-
-def check_updates(doc: dict):
-    """Repeats the dump's updates in PyTorch, in float32 and in float64, and asserts every
-    network's parameters after each update within the module's tolerance, PyTorch's float32 run
-    (which validates the bound) and ours. Returns, per update and network "name[i]",
-    (max |ours − torch64|, the share of its parameters whose bound exceeds LOOSE of their move,
-    max |ours − initial|), and the float32 reference."""
+def check_learner(doc: dict):
+    """check_updates() for a TD3 or DDPG dump; returns its measurements and the float32 reference."""
     ref32, ref64 = ReferenceLearner(doc, torch.float32), ReferenceLearner(doc, torch.float64)
-    lrs = {"actor": doc["config"]["actor_lr"], "critics": doc["config"]["critic_lr"]}
-    tau = doc["config"]["tau"]
-    initial = dump_parameters(doc["initial"])
-    nets = {("actor", 0): ref64.actor} | {("critics", i): c for i, c in enumerate(ref64.critics)}
-    target_of = {("target_actor", 0): ("actor", 0)} | {
+    config = doc["config"]
+    optimisers = {"actor": (config["actor_lr"], 1e-8), "critics": (config["critic_lr"], 1e-8)}
+    targets = {("target_actor", 0): ("actor", 0)} | {
         ("target_critics", i): ("critics", i) for i in range(len(ref64.critics))}
-    # Per network: the bound from gradient rounding.
-    bound = {key: np.zeros_like(p) for key, p in initial.items()}
-    measured = []
-    for k, step in enumerate(doc["updates"], start=1):
-        ref32.update(step["batch"])
-        ref64.update(step["batch"])
-        ours, p32, p64 = dump_parameters(step["after"]), ref32.parameters(), ref64.parameters()
-        for key, net in nets.items():
-            if not ref64.gradients[key]:
-                continue
-            index = tensor_index(net)
-            grads, errors = [], []
-            for (_, g32), (_, g64) in zip(ref32.gradients[key], ref64.gradients[key]):
-                tensor_error = np.array([np.max(np.abs(g32 - g64)[index == t]) for t in range(index.max() + 1)])
-                grads.append(g64)
-                errors.append(GRADIENT_ERROR_FACTOR * tensor_error[index])
-            bound[key] = adam_sensitivity(initial[key], grads, errors, lrs[key[0]])
-        if k in ref64.soft_updates:
-            for key, source in target_of.items():
-                bound[key] = tau * bound[source] + (1 - tau) * bound[key]
-        row = {}
-        for key in ours:
-            rounding = ROUNDINGS * UNIT_ROUNDOFF * (np.abs(p64[key]) + np.abs(p64[key] - initial[key]))
-            label = f"update {k}, {key[0]}[{key[1]}]"
-            for who, value, allowed in (("PyTorch float32", p32[key], rounding + bound[key]),
-                                        ("ours", ours[key], rounding + bound[key])):
-                diff = np.abs(value - p64[key])
-                worst = int(np.argmax(diff - allowed))
-                assert np.all(diff <= allowed), (
-                    f"{label}, {who}: parameter {worst} is {value[worst]!r}, exact (float64) {p64[key][worst]!r}; "
-                    f"|Δ| {diff[worst]:.3g} > bound {allowed[worst]:.3g}; {int(np.sum(diff > allowed))} of "
-                    f"{diff.size} outside (ours {ours[key][worst]!r}, PyTorch float32 {p32[key][worst]!r})")
-            moved = np.abs(p64[key] - initial[key])
-            row[f"{key[0]}[{key[1]}]"] = (float(np.max(np.abs(ours[key] - p64[key]))),
-                                          float(np.mean(rounding + bound[key] > LOOSE * moved)),
-                                          float(np.max(np.abs(ours[key] - initial[key]))))
-        measured.append(row)
-    return measured, ref32
-
-
-def assert_moved(measured: list, network: str, update: int, at_least: float) -> None:
-    """Asserts that ours' `network` moved by at least `at_least` by update `update` (1-based), so
-    that the comparison could see a wrong step."""
-    moved = measured[update - 1][network][2]
-    assert moved >= at_least, f"{network} moved only {moved:.3g} by update {update}"
-
-
-def assert_tight(measured: list, networks: tuple) -> None:
-    """Asserts that for all but 5% of each trained network's parameters the bound is below 1% of
-    their move: the bound is wide only where float32 cannot decide the step (a gradient within
-    rounding of 0, whose Adam step has an undetermined sign)."""
-    for row in measured:
-        for net in networks:
-            assert row[net][1] < 0.05, f"{net}: {row[net][1]:.1%} of the bounds are loose"
+    return check_updates(doc, ref32, ref64, optimisers, targets, config["tau"]), ref32
 
 
 @pytest.fixture(scope="module")
@@ -317,7 +156,7 @@ def ddpg_doc(tmp_path_factory) -> dict:
 def test_td3_two_updates_match_pytorch(td3_doc):
     """TD3: the first update moves only the critics, the second the critics, then the actor and
     every target; all match PyTorch's."""
-    measured, _ = check_updates(td3_doc)
+    measured, _ = check_learner(td3_doc)
     lr, tau = td3_doc["config"]["critic_lr"], td3_doc["config"]["tau"]
     assert_tight(measured, ("critics[0]", "critics[1]"))
     assert_tight(measured[1:], ("actor[0]",))
@@ -332,7 +171,7 @@ def test_ddpg_two_updates_match_pytorch(ddpg_doc):
     """DDPG: every update moves the critic (clipped), the actor and the targets; all match
     PyTorch's."""
     config = ddpg_doc["config"]
-    measured, ref = check_updates(ddpg_doc)
+    measured, ref = check_learner(ddpg_doc)
     assert all(n[0] > config["critic_max_grad_norm"] for n in ref.critic_grad_norms), ref.critic_grad_norms
     assert_tight(measured, ("critics[0]", "actor[0]"))
     for net, lr in (("critics[0]", config["critic_lr"]), ("actor[0]", config["actor_lr"])):
@@ -343,7 +182,7 @@ def test_ddpg_two_updates_match_pytorch(ddpg_doc):
 
 def test_dump_refuses_bad_input(tmp_path):
     """An unknown learner or config key is refused with exit code 2 and one line naming it."""
-    for args, word in ((["--algo", "sac"], "sac"), (["--algo", "td3", "--set", "policy_nois=0"], "policy_nois")):
+    for args, word in ((["--algo", "sax"], "sax"), (["--algo", "td3", "--set", "policy_nois=0"], "policy_nois")):
         r = subprocess.run([str(dump_binary()), *args, "--out", str(tmp_path / "x.json")],
                            capture_output=True, text=True)
         assert r.returncode == 2 and word in r.stderr and r.stderr.count("\n") == 1, (r.returncode, r.stderr)
