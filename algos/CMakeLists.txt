@@ -8,7 +8,10 @@ add_library(aerl_algos
   erl.cc
   evolution.cc
   off_policy.cc
+  ppo.cc
+  ppo_learner.cc
   presets.cc
+  rollout_buffer.cc
   sac.cc
   td3.cc
 )

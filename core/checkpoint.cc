@@ -156,7 +156,7 @@ Checkpoint parse_checkpoint(std::span<const unsigned char> bytes, const std::str
   const auto output = r.get<std::uint8_t>("output activation");
   const auto norm = r.get<std::uint8_t>("layer norm");
   const auto reserved = r.get<std::uint8_t>("reserved");
-  if (hidden > 3 || output > 1 || norm > 1 || reserved != 0) {
+  if (hidden > 3 || output > 2 || norm > 1 || reserved != 0) {
     throw std::runtime_error("checkpoint '" + name +
                              "' has an invalid activation or layer-norm byte");
   }

@@ -9,7 +9,7 @@
 ///   n        u32      number of layer widths (input, hidden..., output)
 ///   sizes    n × u32  the widths
 ///   hidden   u8       Activation (0 relu, 1 tanh, 2 elu, 3 leaky_relu)
-///   output   u8       OutputActivation (0 linear, 1 tanh)
+///   output   u8       OutputActivation (0 linear, 1 tanh, 2 clip)
 ///   norm     u8       layer norm on hidden layers (0 or 1)
 ///   reserved u8       0
 ///   count    u64      number of parameters (must match the shape)

@@ -1,5 +1,6 @@
 #include "core/mlp.h"
 
+#include <Eigen/QR>
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -72,7 +73,15 @@ const char* to_string(Activation a) {
 }
 
 const char* to_string(OutputActivation a) {
-  return a == OutputActivation::tanh ? "tanh" : "linear";
+  switch (a) {
+    case OutputActivation::tanh:
+      return "tanh";
+    case OutputActivation::clip:
+      return "clip";
+    case OutputActivation::linear:
+      break;
+  }
+  return "linear";
 }
 
 Activation parse_activation(const std::string& name) {
@@ -87,7 +96,9 @@ Activation parse_activation(const std::string& name) {
 OutputActivation parse_output_activation(const std::string& name) {
   if (name == "linear") return OutputActivation::linear;
   if (name == "tanh") return OutputActivation::tanh;
-  throw std::invalid_argument("unknown output activation '" + name + "'; expected linear or tanh");
+  if (name == "clip") return OutputActivation::clip;
+  throw std::invalid_argument("unknown output activation '" + name +
+                              "'; expected linear, tanh or clip");
 }
 
 void MlpSpec::validate() const {
@@ -143,6 +154,25 @@ void Mlp::init(Rng& rng, float final_layer_scale) {
     const float scale = l + 1 == layer_count() ? final_layer_scale : 1.0f;
     for (float& w : v.weight.reshaped()) w = scale * static_cast<float>(rng.uniform(-bound, bound));
     for (float& b : v.bias) b = scale * static_cast<float>(rng.uniform(-bound, bound));
+    v.gain.setOnes();
+    v.shift.setZero();
+  }
+}
+
+void Mlp::init_orthogonal(Rng& rng, float hidden_gain, float output_gain) {
+  for (int l = 0; l < layer_count(); ++l) {
+    LayerView v = layer(l);
+    const Eigen::Index rows = v.weight.rows(), cols = v.weight.cols();
+    const bool wide = rows < cols;
+    Eigen::MatrixXd normal(wide ? cols : rows, wide ? rows : cols);
+    for (double& x : normal.reshaped()) x = rng.normal();
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(normal);
+    Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(normal.rows(), normal.cols());
+    const Eigen::VectorXd d = qr.matrixQR().diagonal();
+    for (Eigen::Index c = 0; c < q.cols(); ++c) q.col(c) *= d[c] < 0 ? -1.0 : 1.0;
+    const double gain = l + 1 == layer_count() ? output_gain : hidden_gain;
+    v.weight = (gain * (wide ? Eigen::MatrixXd(q.transpose()) : q)).cast<float>();
+    v.bias.setZero();
     v.gain.setOnes();
     v.shift.setZero();
   }
@@ -228,6 +258,8 @@ void Mlp::forward_columns(int c0, int n) {
       activate(spec_.hidden, y.data(), count);
     } else if (spec_.output == OutputActivation::tanh) {
       activate(Activation::tanh, y.data(), count);
+    } else if (spec_.output == OutputActivation::clip) {
+      y = y.cwiseMax(-1.0f).cwiseMin(1.0f);
     }
   }
 }
@@ -286,6 +318,8 @@ void Mlp::backward_columns(int c0, int n, std::span<float> grads, MatrixMap* gra
       multiply_derivative(spec_.hidden, a, d.data(), count);
     } else if (spec_.output == OutputActivation::tanh) {
       multiply_derivative(Activation::tanh, a, d.data(), count);
+    } else if (spec_.output == OutputActivation::clip) {
+      for (std::size_t i = 0; i < count; ++i) d.data()[i] *= std::abs(a[i]) < 1.0f ? 1.0f : 0.0f;
     }
     auto v = layer(l, params_);
     if (normed(l)) {

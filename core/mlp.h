@@ -16,12 +16,13 @@ namespace aerl {
 
 /// Nonlinearity of the hidden layers.
 enum class Activation : std::uint8_t { relu = 0, tanh = 1, elu = 2, leaky_relu = 3 };
-/// Nonlinearity of the output layer.
-enum class OutputActivation : std::uint8_t { linear = 0, tanh = 1 };
+/// Nonlinearity of the output layer: none, tanh, or clip to [-1, 1] (a Gaussian policy's mean
+/// clipped to the action box, as PPO's deterministic action is).
+enum class OutputActivation : std::uint8_t { linear = 0, tanh = 1, clip = 2 };
 
 /// Name of an activation ("relu", ...), and its inverse; parse throws std::invalid_argument.
 const char* to_string(Activation a);
-/// Name of an output activation ("linear" or "tanh").
+/// Name of an output activation ("linear", "tanh" or "clip").
 const char* to_string(OutputActivation a);
 /// The activation named `name`; throws std::invalid_argument listing the accepted names.
 Activation parse_activation(const std::string& name);
@@ -69,6 +70,12 @@ class Mlp {
   /// PyTorch's default initialisation: W and b ~ U(-1/√fan_in, 1/√fan_in), layer-norm gain 1 and
   /// bias 0; the output layer's W and b are then multiplied by `final_layer_scale` (ERL's 0.1).
   void init(Rng& rng, float final_layer_scale = 1.0f);
+  /// Orthogonal initialisation as torch.nn.init.orthogonal_, biases 0: each weight matrix is its
+  /// gain times the Q of the QR decomposition of a standard normal matrix (of its transpose when
+  /// it is wider than tall), Q's columns signed by R's diagonal. Hidden layers get `hidden_gain`,
+  /// the output layer `output_gain` (Stable-Baselines3's PPO: √2, then 0.01 for the policy's mean
+  /// and 1 for the value).
+  void init_orthogonal(Rng& rng, float hidden_gain, float output_gain);
 
   /// The shape.
   [[nodiscard]] const MlpSpec& spec() const { return spec_; }

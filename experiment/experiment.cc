@@ -8,6 +8,7 @@
 #include "algos/ddpg.h"
 #include "algos/erl.h"
 #include "algos/off_policy.h"
+#include "algos/ppo.h"
 #include "algos/presets.h"
 #include "algos/sac.h"
 #include "algos/td3.h"
@@ -83,6 +84,24 @@ Experiment build(const ExperimentSpec& spec) {
   return e;
 }
 
+// PPO: its own loop around its learner, n_envs envs (the first the experiment's).
+Experiment build_ppo(const ExperimentSpec& spec) {
+  const EnvEntry& entry = find_env(spec.env);
+  const Configs<PpoConfig, std::monostate> configs(spec);
+  Experiment e{.spec = spec,
+               .env = entry.make(),
+               .eval_env = entry.make(),
+               .loop = configs.loop,
+               .config = configs.json};
+  const int obs = static_cast<int>(e.env->spec().observation_space.size());
+  const int act = static_cast<int>(e.env->spec().action_space.size());
+  require_memory(estimate_memory(e.config, obs, act), e.config, physical_memory());
+  e.algorithm = std::make_unique<PpoAlgorithm>(configs.learner, *e.env, entry.make,
+                                               Rng(spec.seed, kLearnerStream),
+                                               Rng(spec.seed, kTrainingStream));
+  return e;
+}
+
 template <class Learner, class LearnerConfig, class AlgorithmConfig>
 nlohmann::ordered_json resolve(const ExperimentSpec& spec) {
   find_env(spec.env);
@@ -105,9 +124,13 @@ constexpr AlgorithmEntry entry(const char* name) {
 }
 
 constexpr AlgorithmEntry kAlgorithmTable[] = {
-    entry<Td3, Td3Config, std::monostate>("td3"),  entry<Ddpg, DdpgConfig, std::monostate>("ddpg"),
-    entry<Td3, Td3Config, AerlConfig>("aerl-td3"), entry<Ddpg, DdpgConfig, AerlConfig>("aerl-ddpg"),
-    entry<Ddpg, DdpgConfig, ErlConfig>("erl"),     entry<Sac, SacConfig, std::monostate>("sac"),
+    entry<Td3, Td3Config, std::monostate>("td3"),
+    entry<Ddpg, DdpgConfig, std::monostate>("ddpg"),
+    entry<Td3, Td3Config, AerlConfig>("aerl-td3"),
+    entry<Ddpg, DdpgConfig, AerlConfig>("aerl-ddpg"),
+    entry<Ddpg, DdpgConfig, ErlConfig>("erl"),
+    entry<Sac, SacConfig, std::monostate>("sac"),
+    {"ppo", false, &resolve<void, PpoConfig, std::monostate>, &build_ppo},
 };
 
 const AlgorithmEntry& find_algorithm(const std::string& name) {

@@ -28,7 +28,7 @@ struct ExperimentSpec {
 };
 
 /// The names ExperimentSpec::algo accepts, as one line for help and messages.
-inline constexpr const char* kAlgorithms = "td3, ddpg, sac, aerl-td3, aerl-ddpg or erl";
+inline constexpr const char* kAlgorithms = "td3, ddpg, sac, ppo, aerl-td3, aerl-ddpg or erl";
 
 /// Whether `algo` names an algorithm with a population (AERL, ERL): its runs have generations.
 /// Throws std::invalid_argument for an unknown name.

@@ -31,6 +31,17 @@ TEST(LearningTest, SacLearnsPendulumIn20kStepsAsTheZoo) {
   EXPECT_GE(sum / 3, -157.0 - 88.7);
 }
 
+// Stable-Baselines3's PPO with the settings of our preset's Pendulum section (the zoo's without
+// gSDE), 100k steps, seeds 0-2, scored on 20 deterministic episodes each, gave a mean of -217.4
+// with a standard deviation of 53.2 over its seeds (tests/algos/reference/sb3_ppo_pendulum.py and
+// .json): the mean of our three seeds' final evaluations must be within two of them, ≥ -323.8.
+TEST(LearningTest, PpoLearnsPendulumIn100kStepsAsStableBaselines3) {
+  double sum = 0;
+  for (std::uint64_t seed = 0; seed < 3; ++seed)
+    sum += train("ppo", "Pendulum-v1", 100'000, {}, seed);
+  EXPECT_GE(sum / 3, -217.4 - 2 * 53.2);
+}
+
 // AERL's evaluated actor is the population's best by one episode each, and on Pendulum its final
 // evaluation swings by seed and by the last bits of the products: seeds 0, 1, 2 gave -1067.9,
 // -369.1 and -152.3 (one or more of five episodes failing; seed 0 gave -198.5 before the products

@@ -53,10 +53,16 @@ std::vector<std::string> run_arguments(const std::string& algo) {
   std::vector<std::string> args{"--threads", "1",           "train",   "--algo", algo,
                                 "--env",     "Pendulum-v1", "--steps", "6000",   "--eval-every",
                                 "500",       "--seed",      "3"};
-  for (const char* kv : {"snapshot_every=300", "learning_starts=200", "actor_hidden=[16,16]",
-                         "critic_hidden=[16,16]", "batch_size=16"}) {
+  for (const char* kv : {"snapshot_every=300", "actor_hidden=[16,16]", "critic_hidden=[16,16]"})
     args.insert(args.end(), {"--set", kv});
+  if (algo == "ppo") {
+    // Two envs, rollouts of 2 × 100 steps: every snapshot is taken mid-episode.
+    for (const char* kv : {"n_envs=2", "n_steps=100", "batch_size=20", "n_epochs=2"})
+      args.insert(args.end(), {"--set", kv});
+    return args;
   }
+  for (const char* kv : {"learning_starts=200", "batch_size=16"})
+    args.insert(args.end(), {"--set", kv});
   if (algo == "td3" || algo == "sac") args.insert(args.end(), {"--set", "random_steps=200"});
   if (algo != "td3" && algo != "ddpg" && algo != "sac")
     args.insert(args.end(), {"--set", "population_size=4"});
@@ -105,7 +111,7 @@ class ResumeTest : public testing::TempDirTest {
 };
 
 TEST_F(ResumeTest, AKilledRunResumesBitForBitForEveryAlgorithm) {
-  for (const std::string algo : {"td3", "ddpg", "sac", "erl", "aerl-td3"}) {
+  for (const std::string algo : {"td3", "ddpg", "sac", "ppo", "erl", "aerl-td3"}) {
     const fs::path reference = dir_ / (algo + "-reference"), killed = dir_ / (algo + "-killed");
     std::vector<std::string> args = run_arguments(algo);
     std::vector<std::string> into_reference = args, into_killed = args;

@@ -18,7 +18,7 @@
 namespace aerl {
 namespace {
 
-const std::vector<std::string> kNames{"td3", "ddpg", "sac", "aerl-td3", "aerl-ddpg", "erl"};
+const std::vector<std::string> kNames{"td3", "ddpg", "sac", "ppo", "aerl-td3", "aerl-ddpg", "erl"};
 
 TEST(ExperimentTest, ShippedPresetsResolveForEveryRegisteredEnv) {
   for (const std::string& algo : kNames) {
@@ -79,8 +79,13 @@ std::vector<double> first_iterations(const std::string& algo, std::uint64_t seed
   ExperimentSpec spec{.algo = algo,
                       .env = "Pendulum-v1",
                       .seed = seed,
-                      .overrides = {"actor_hidden=[8]", "critic_hidden=[8]", "learning_starts=50",
-                                    "random_steps=50", "batch_size=16", "buffer_size=5000"}};
+                      .overrides = {"actor_hidden=[8]", "critic_hidden=[8]"}};
+  if (algo == "ppo") {
+    spec.overrides.insert(spec.overrides.end(), {"n_envs=4", "n_steps=135", "batch_size=270"});
+  } else {
+    spec.overrides.insert(spec.overrides.end(), {"learning_starts=50", "random_steps=50",
+                                                 "batch_size=16", "buffer_size=5000"});
+  }
   spec.overrides.insert(spec.overrides.end(), overrides.begin(), overrides.end());
   Experiment e = make_experiment(spec);
   std::vector<double> values;
@@ -105,7 +110,7 @@ void expect_same(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 TEST(ExperimentTest, OneSeedOneRunAnotherSeedAnother) {
-  for (const std::string algo : {"td3", "aerl-td3", "erl"}) {
+  for (const std::string algo : {"td3", "ppo", "aerl-td3", "erl"}) {
     SCOPED_TRACE(algo);
     const auto a = first_iterations(algo, 3);
     expect_same(a, first_iterations(algo, 3));
@@ -121,7 +126,7 @@ TEST(ExperimentTest, OneSeedOneRunAnotherSeedAnother) {
 // forward pass, a batch's chunks) and whole evaluations (the population, early termination on),
 // never a part of a sum: a run is the same at any count.
 TEST(ExperimentTest, TheThreadCountDoesNotChangeARun) {
-  for (const std::string algo : {"td3", "ddpg", "sac", "aerl-td3", "erl"}) {
+  for (const std::string algo : {"td3", "ddpg", "sac", "ppo", "aerl-td3", "erl"}) {
     SCOPED_TRACE(algo);
     // A batch of five chunks (4 × 64 + 14 columns) for the learner's products: two per thread.
     std::vector<std::string> overrides{"batch_size=270"};

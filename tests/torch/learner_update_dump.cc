@@ -1,7 +1,7 @@
-// learner_update_dump: builds a TD3, DDPG or SAC learner from a seed and a configuration, makes
-// random minibatches and applies ActorCritic::update(const TransitionBatch&) to them one after
-// another, writing every network's parameters before the first update and after each one, with the
-// batches (and SAC's noise draws and log α), as one JSON document.
+// learner_update_dump: builds a TD3, DDPG, SAC or PPO learner from a seed and a configuration,
+// makes random minibatches and applies ActorCritic::update(const TransitionBatch&) to them one
+// after another, writing every network's parameters before the first update and after each one,
+// with the batches (and SAC's noise draws and log α), as one JSON document.
 // tests/torch/test_learner_updates.py repeats the same updates in PyTorch.
 //   0: success; 2: bad usage or bad input (one line on stderr); 1: an internal error.
 
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "algos/ddpg.h"
+#include "algos/ppo_learner.h"
 #include "algos/sac.h"
 #include "algos/td3.h"
 #include "core/gaussian_head.h"
@@ -168,8 +169,60 @@ void write(const ordered_json& doc, const std::string& path) {
   if (!out.flush()) throw std::runtime_error("error writing '" + path + "'");
 }
 
+// PPO: a learner from the seed, a rollout of n_steps transitions (n_envs 1) with observations and
+// actions uniform in [-1, 1], advantages and returns N(0, 1), values N(0, 1) and old log-densities
+// the current policy's plus N(0, 0.3²) (so that some ratios leave the clip range), then train()
+// on it; the parameters before and after, the rollout and each epoch's minibatch order.
+ordered_json ppo_json(const Options& o) {
+  aerl::PpoConfig config;
+  aerl::ConfigFields fields = config.fields();
+  for (const std::string& assignment : o.overrides) aerl::apply_override(fields, assignment);
+  config.validate();
+  aerl::Rng init_rng(o.seed);
+  aerl::PpoLearner learner(o.obs_dim, o.act_dim, config, init_rng);
+  aerl::Rng rng(o.seed, 1);
+  aerl::RolloutBuffer rollout(config.n_steps, 1, o.obs_dim, o.act_dim);
+  for (aerl::Matrix* m : {&rollout.obs, &rollout.action})
+    for (float& v : m->reshaped()) v = static_cast<float>(rng.uniform(-1, 1));
+  for (Eigen::RowVectorXf* v : {&rollout.advantage, &rollout.returns, &rollout.value})
+    for (float& x : *v) x = static_cast<float>(rng.normal());
+  const aerl::Matrix mean =
+      learner.mean(aerl::ConstMatrixMap(rollout.obs.data(), o.obs_dim, rollout.size()));
+  rollout.log_prob = aerl::gaussian_log_prob(mean, learner.log_std(), rollout.action);
+  for (float& x : rollout.log_prob) x += static_cast<float>(0.3 * rng.normal());
+  const auto parameters = [&] {
+    return ordered_json{{"actor", floats(learner.actor().parameters())},
+                        {"critic", floats(learner.critic().parameters())},
+                        {"log_std", floats({learner.log_std().data(),
+                                            static_cast<std::size_t>(learner.log_std().size())})}};
+  };
+  const auto row = [](const Eigen::RowVectorXf& v) {
+    return floats({v.data(), static_cast<std::size_t>(v.size())});
+  };
+  ordered_json doc{{"algo", "ppo"},
+                   {"obs_dim", o.obs_dim},
+                   {"act_dim", o.act_dim},
+                   {"config", config_json(config.fields())},
+                   {"actor_spec", spec_json(learner.actor().spec())},
+                   {"critic_spec", spec_json(learner.critic().spec())},
+                   {"initial", parameters()},
+                   {"rollout",
+                    {{"obs", samples_json(rollout.obs)},
+                     {"action", samples_json(rollout.action)},
+                     {"value", row(rollout.value)},
+                     {"log_prob", row(rollout.log_prob)},
+                     {"advantage", row(rollout.advantage)},
+                     {"returns", row(rollout.returns)}}}};
+  const aerl::PpoStats stats = learner.train(rollout, rng);
+  doc["updates"] = ordered_json::array({{{"order", learner.last_order()},
+                                         {"after", parameters()},
+                                         {"clip_fraction", stats.clip_fraction}}});
+  return doc;
+}
+
 void run(const Options& o) {
   if (o.head > 0) return write(head_json(o.head, o), o.out);
+  if (o.algo == "ppo") return write(ppo_json(o), o.out);
   Learner l = make_learner(o);
   aerl::ActorCritic& learner = *l.learner;
   ordered_json doc{{"algo", o.algo},
@@ -206,7 +259,7 @@ int main(int argc, char** argv) {
       "learner_update_dump"};
   app.failure_message(CLI::FailureMessage::simple);
   Options o;
-  app.add_option("--algo", o.algo, "Learner: td3, ddpg or sac (required unless --head)");
+  app.add_option("--algo", o.algo, "Learner: td3, ddpg, sac or ppo (required unless --head)");
   app.add_option("--head", o.head,
                  "Instead of updates: this many samples of the Gaussian policy head, with "
                  "--act-dim dimensions")
