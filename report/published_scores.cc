@@ -31,6 +31,7 @@ std::optional<std::pair<std::string, std::string>> paper_column(const std::strin
     return std::pair<std::string, std::string>{"AERL_DDPG", "AERL(DDPG)"};
   if (algo == "erl") return std::pair<std::string, std::string>{"ERL", "ERL"};
   if (algo == "td3") return std::pair<std::string, std::string>{"TD3", "TD3"};
+  if (algo == "ppo") return std::pair<std::string, std::string>{"PPO", "PPO"};
   return std::nullopt;
 }
 
@@ -114,7 +115,7 @@ PublishedScores PublishedScores::read(const fs::path& dir) {
   const TextTable paper = read_text_table(dir / "paper-table1.csv");
   const std::size_t suite = paper.column("suite"), env = paper.column("env");
   for (const auto& row : paper.rows) {
-    for (const char* algo : {"aerl-ddpg", "erl", "td3"}) {
+    for (const char* algo : {"aerl-ddpg", "erl", "td3", "ppo"}) {
       const auto [prefix, name] = *paper_column(algo);
       scores.paper_.push_back({.env = row.second[env],
                                .algo = name,
@@ -149,7 +150,11 @@ std::optional<PublishedScore> PublishedScores::paper(const std::string& env_id,
 
 std::optional<PublishedScore> PublishedScores::zoo(const std::string& env_id,
                                                    const std::string& algo) const {
-  const std::string name = algo == "td3" ? "TD3" : algo == "ddpg" ? "DDPG" : "";
+  const std::string name = algo == "td3"    ? "TD3"
+                           : algo == "ddpg" ? "DDPG"
+                           : algo == "sac"  ? "SAC"
+                           : algo == "ppo"  ? "PPO"
+                                            : "";
   if (name.empty()) return std::nullopt;
   for (const PublishedScore& s : zoo_) {
     if (s.algo == name && without_version(s.env) == without_version(env_id)) return s;

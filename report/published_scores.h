@@ -31,12 +31,13 @@ class PublishedScores {
 
   /// The paper's Table 1 entry for our `algo` on our env `env_id`: its AERL column (AERL(DDPG))
   /// for aerl-ddpg and aerl-td3 (the table gives AERL(TD3) for no env), ERL for erl, TD3 for
-  /// td3; none for other algorithms or envs the table lacks.
+  /// td3, PPO for ppo; none for other algorithms or envs the table lacks.
   [[nodiscard]] std::optional<PublishedScore> paper(const std::string& env_id,
                                                     const std::string& algo) const;
 
-  /// The Zoo's entry for td3 (TD3) or ddpg (DDPG) on `env_id`, matched without the id's version
-  /// suffix (the Zoo's LunarLanderContinuous-v2 stands for our -v3); none otherwise.
+  /// The Zoo's entry for td3, ddpg, sac or ppo (TD3, DDPG, SAC, PPO) on `env_id`, matched without
+  /// the id's version suffix (the Zoo's LunarLanderContinuous-v2 stands for our -v3); none
+  /// otherwise.
   [[nodiscard]] std::optional<PublishedScore> zoo(const std::string& env_id,
                                                   const std::string& algo) const;
 

@@ -258,8 +258,8 @@ TEST_F(CliTest, TrainWritesACompleteRunThatRolloutReplays) {
 
 TEST_F(CliTest, TrainRefusesBadAlgorithmsKeysAndValues) {
   const std::string out = " --out " + (dir_ / "bad").string();
-  expect_usage_error("train --algo sac --env Pendulum-v1 --steps 10" + out,
-                     "expected td3, ddpg, aerl-td3");
+  expect_usage_error("train --algo sax --env Pendulum-v1 --steps 10" + out,
+                     "expected td3, ddpg, sac, ppo, aerl-td3");
   expect_usage_error("train --algo td3 --env Pendulum-v1 --steps 10 --set gama=0.9" + out,
                      "unknown key 'gama'");
   expect_usage_error("train --algo td3 --env Pendulum-v1 --steps 10 --set batch_size=big" + out,
