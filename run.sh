@@ -15,8 +15,9 @@
 #   ./run.sh bench       build and run the benchmarks, then this build beside a -march=native one
 #                        and HalfCheetah beside MuJoCo; JSON under bench/results/<machine>/, and the
 #                        throughput figures from them (bench/scripts/figures.py, figures.md there)
-#   ./run.sh peers       TD3 updates/s of ours beside PyTorch's and Stable-Baselines3's
-#                        (bench/scripts/peers/); JSON in bench/results/<machine>/peers.json
+#   ./run.sh peers       TD3 and SAC updates/s of ours beside Stable-Baselines3's (and TD3's beside
+#                        plain PyTorch's; bench/scripts/peers/); JSON in bench/results/<machine>/
+#                        peers.json (TD3) and peers-sac.json
 #   ./run.sh results     remake every results page, results/<name>/report/, from its committed runs
 #                        (`aerl report results/<name> --out results/<name>/report`)
 #   ./run.sh perf        the performance gate (label `perf`): instruction counts of fixed workloads
@@ -282,8 +283,12 @@ case "$cmd" in
     build
     torch_venv
     quiet_or_refuse
-    "$build_dir/torch-venv/bin/python" "$root/bench/scripts/peers/td3_peers.py" --bench-nn "$build_dir/bench/bench_nn" \
-      --machine "$(machine_name)" --out "$root/bench/results/$(machine_name)/peers.json" "$@"
+    for algo in td3 sac; do
+      out="$root/bench/results/$(machine_name)/peers.json"
+      [ "$algo" = td3 ] || out="${out%.json}-$algo.json"
+      "$build_dir/torch-venv/bin/python" "$root/bench/scripts/peers/learner_peers.py" --algo "$algo" \
+        --bench-nn "$build_dir/bench/bench_nn" --machine "$(machine_name)" --out "$out" "$@"
+    done
     python3 "$root/bench/scripts/figures.py" "$root/bench/results/$(machine_name)"
     ;;
   results)

@@ -8,6 +8,7 @@
 
 #include "core/adaptive_mutation.h"
 #include "core/mlp.h"
+#include "core/observation_normalizer.h"
 #include "core/replay_buffer.h"
 #include "core/state_io.h"
 
@@ -69,6 +70,11 @@ class Algorithm {
   long iterate(long max_steps = kUnlimited);
   /// The network to evaluate and checkpoint (the RL actor, or the population's best).
   [[nodiscard]] virtual const Mlp& evaluation_actor() const = 0;
+  /// The transform evaluation_actor() expects its observations through (PPO with normalised
+  /// observations), or null.
+  [[nodiscard]] virtual const ObservationNormalizer* observation_normalizer() const {
+    return nullptr;
+  }
   /// Training episodes finished.
   [[nodiscard]] virtual long episodes() const = 0;
   /// Names of the algorithm's own progress.csv columns.

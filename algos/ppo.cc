@@ -37,10 +37,13 @@ PpoAlgorithm::PpoAlgorithm(const PpoConfig& config, Env& env,
       no_replay_(1, static_cast<int>(env.spec().observation_space.size()),
                  static_cast<int>(env.spec().action_space.size())),
       box_(env.spec().action_space),
-      obs_(env.spec().observation_space.size(), config.n_envs),
-      next_obs_(obs_.rows(), config.n_envs),
+      raw_obs_(env.spec().observation_space.size(), config.n_envs),
+      next_raw_(raw_obs_.rows(), config.n_envs),
       reward_(config.n_envs),
       episode_start_(config.n_envs, 1.0f),
+      obs_rms_(static_cast<int>(raw_obs_.rows())),
+      return_rms_(1),
+      returns_(Eigen::RowVectorXd::Zero(config.n_envs)),
       results_(config.n_envs),
       episodes_of_(config.n_envs),
       policy_(clipped(learner_.actor().spec())) {
@@ -50,12 +53,31 @@ PpoAlgorithm::PpoAlgorithm(const PpoConfig& config, Env& env,
     own_envs_.push_back(make_env());
     envs_.push_back(own_envs_.back().get());
   }
-  for (int e = 0; e < config.n_envs; ++e) start_episode(e);
+  for (int e = 0; e < config.n_envs; ++e) start_episode(e, raw_obs_);
+  if (config_.normalize_observations) obs_rms_.update(raw_obs_);
+  observe();
 }
 
-void PpoAlgorithm::start_episode(int e) {
+void PpoAlgorithm::start_episode(int e, Matrix& raw) {
   episodes_of_[e] = {.seed = rng_.next_u64()};
-  envs_[e]->reset(episodes_of_[e].seed, column(obs_, e));
+  envs_[e]->reset(episodes_of_[e].seed, column(raw, e));
+}
+
+void PpoAlgorithm::observe() {
+  if (config_.normalize_observations) {
+    observation_normalizer()->apply(raw_obs_, obs_);
+  } else {
+    obs_ = raw_obs_;
+  }
+}
+
+const ObservationNormalizer* PpoAlgorithm::observation_normalizer() const {
+  if (!config_.normalize_observations) return nullptr;
+  normalizer_ = {.mean = obs_rms_.mean(),
+                 .var = obs_rms_.var(),
+                 .clip = config_.clip_observations,
+                 .epsilon = 1e-8};
+  return &normalizer_;
 }
 
 void PpoAlgorithm::step_envs(int t, int count) {
@@ -77,45 +99,66 @@ void PpoAlgorithm::step_envs(int t, int count) {
     for (Eigen::Index i = 0; i < sent.rows(); ++i)
       sent(i, e) = std::clamp(sent(i, e), box_.low[i], box_.high[i]);
   }
+  next_raw_ = raw_obs_;  // the envs that do not step (a cut rollout's last) keep theirs
   const auto start = std::chrono::steady_clock::now();
   const bool parallel = threads() > 1 && count > 1 && threaded_steps_;
 #pragma omp parallel for num_threads(std::min(threads(), count)) if (parallel)
   for (int e = 0; e < count; ++e)
-    results_[e] = envs_[e]->step(column(sent, e), column(next_obs_, e));
+    results_[e] = envs_[e]->step(column(sent, e), column(next_raw_, e));
   if (!parallel && count > 1) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     threaded_steps_ = seconds / count > kThreadedStepSeconds;
   }
+  // An episode that ended restarts at once; its last observation is kept for the bootstrap.
+  terminal_.resize(obs_dim, n);
   for (int e = 0; e < count; ++e) {
     const StepResult& r = results_[e];
     Episode& episode = episodes_of_[e];
     episode.actions.insert(episode.actions.end(), sent.col(e).data(),
                            sent.col(e).data() + sent.rows());
     episode.return_so_far += r.reward;
-    reward_[e] = static_cast<float>(r.reward);
+    ++steps_;
+    if (r.terminated || r.truncated) {
+      ++episodes_;
+      last_return_ = episode.return_so_far;
+      terminal_.col(e) = next_raw_.col(e);
+      start_episode(e, next_raw_);
+    }
+  }
+  if (config_.normalize_observations) obs_rms_.update(Matrix(next_raw_.leftCols(count)));
+  for (int e = 0; e < count; ++e) reward_[e] = static_cast<float>(results_[e].reward);
+  if (config_.normalize_rewards) {
+    // r / √(Var[G] + ε) with G ← γ·G + r the discounted return, clipped (VecNormalize).
+    for (int e = 0; e < count; ++e) returns_[e] = returns_[e] * config_.gamma + reward_[e];
+    return_rms_.update(Eigen::MatrixXd(returns_.leftCols(count)));
+    const double scale = std::sqrt(return_rms_.var()[0] + 1e-8);
+    for (int e = 0; e < count; ++e) {
+      reward_[e] = static_cast<float>(std::clamp(reward_[e] / scale, -double{config_.clip_rewards},
+                                                 double{config_.clip_rewards}));
+    }
+  }
+  for (int e = 0; e < count; ++e) {
+    const StepResult& r = results_[e];
     if (r.truncation == Truncation::non_finite) {
       ++unstable_;
     } else if (r.truncated && !r.terminated) {
-      // Bootstrapping through the time limit: r + γ·V(s_T).
-      const Eigen::RowVectorXf terminal =
-          learner_.value(ConstMatrixMap(next_obs_.col(e).data(), obs_dim, 1));
-      reward_[e] += config_.gamma * terminal[0];
+      // Bootstrapping through the time limit: r + γ·V(s_T), s_T normalised as the policy sees it.
+      Matrix terminal = terminal_.col(e);
+      if (config_.normalize_observations)
+        observation_normalizer()->apply(Matrix(terminal), terminal);
+      reward_[e] +=
+          config_.gamma * learner_.value(ConstMatrixMap(terminal.data(), obs_dim, 1))(0, 0);
     }
   }
   rollout_.add(t, obs_, action_, reward_, episode_start_, value_, log_prob_);
   for (int e = 0; e < count; ++e) {
-    const StepResult& r = results_[e];
-    ++steps_;
-    episode_start_[e] = r.terminated || r.truncated ? 1.0f : 0.0f;
-    if (r.terminated || r.truncated) {
-      ++episodes_;
-      last_return_ = episodes_of_[e].return_so_far;
-      start_episode(e);
-    } else {
-      obs_.col(e) = next_obs_.col(e);
-    }
+    const bool done = results_[e].terminated || results_[e].truncated;
+    episode_start_[e] = done ? 1.0f : 0.0f;
+    if (done) returns_[e] = 0.0;
   }
+  raw_obs_ = next_raw_;
+  observe();
 }
 
 long PpoAlgorithm::run_iteration(long max_steps) {
@@ -176,6 +219,9 @@ void PpoAlgorithm::save(StateWriter& out) const {
   for (double v : {last_return_, stats_.clip_fraction, stats_.approx_kl, stats_.entropy})
     out.put(v);
   out.put(episode_start_);
+  obs_rms_.save(out);
+  return_rms_.save(out);
+  out.put(std::span<const double>(returns_.data(), static_cast<std::size_t>(returns_.size())));
   for (const Episode& episode : episodes_of_) {
     out.put(episode.seed);
     out.put(episode.actions);
@@ -194,6 +240,9 @@ void PpoAlgorithm::load(StateReader& in) {
   if (episode_start_.size() != static_cast<std::size_t>(config_.n_envs))
     throw std::runtime_error("PPO state: " + std::to_string(episode_start_.size()) +
                              " envs, the configuration has " + std::to_string(config_.n_envs));
+  obs_rms_.load(in);
+  return_rms_.load(in);
+  in.get(std::span<double>(returns_.data(), static_cast<std::size_t>(returns_.size())));
   // Each env's episode replayed from its seed and actions: the env is where it was.
   const std::size_t act_dim = box_.size();
   for (int e = 0; e < config_.n_envs; ++e) {
@@ -203,14 +252,16 @@ void PpoAlgorithm::load(StateReader& in) {
     in.get(episode.return_so_far);
     if (episode.actions.size() % act_dim != 0)
       throw std::runtime_error("PPO state: env " + std::to_string(e) + "'s actions are cut");
-    envs_[e]->reset(episode.seed, column(obs_, e));
+    envs_[e]->reset(episode.seed, column(raw_obs_, e));
     for (std::size_t k = 0; k < episode.actions.size(); k += act_dim) {
-      const StepResult r = envs_[e]->step({episode.actions.data() + k, act_dim}, column(obs_, e));
+      const StepResult r =
+          envs_[e]->step({episode.actions.data() + k, act_dim}, column(raw_obs_, e));
       if (r.terminated || r.truncated)
         throw std::runtime_error("PPO state: env " + std::to_string(e) +
                                  "'s episode ended while it was replayed");
     }
   }
+  observe();
   cut_ = false;
   policy_updates_ = -1;
 }

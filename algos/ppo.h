@@ -15,7 +15,11 @@ namespace aerl {
 
 /// PPO. Each iteration collects one rollout — every env steps with a draw a ~ N(μ(s), σ²) clipped
 /// to the action box, an episode that ends is restarted at once, and a truncated one's last reward
-/// gets γ·V(s_T) (bootstrapping through the time limit) — then computes GAE(λ) and trains. An
+/// gets γ·V(s_T) (bootstrapping through the time limit) — then computes GAE(λ) and trains. With
+/// normalize_observations and normalize_rewards it does what VecNormalize does around the envs:
+/// after each step the running statistics take the new observations (a restarted env's first)
+/// and the discounted returns, the policy sees normalised observations, and the rewards are
+/// divided by the returns' std. An
 /// iteration cut by the budget collects what is left and does not train. Snapshots are taken
 /// between rollouts: each env's episode is saved as its seed and its actions so far, replayed on
 /// load (an env's state is a function of them).
@@ -29,6 +33,9 @@ class PpoAlgorithm final : public Algorithm {
   /// The mean action clip(μ(s)) in normalised units: the policy network with its output layer
   /// mapped from the box onto [-1, 1] and clipped there.
   [[nodiscard]] const Mlp& evaluation_actor() const override;
+  /// The observations' running statistics frozen as they are now (normalize_observations), else
+  /// null.
+  [[nodiscard]] const ObservationNormalizer* observation_normalizer() const override;
   [[nodiscard]] long episodes() const override { return episodes_; }
   [[nodiscard]] std::vector<std::string> log_columns() const override;
   [[nodiscard]] std::vector<double> log_values() const override;
@@ -49,8 +56,10 @@ class PpoAlgorithm final : public Algorithm {
     double return_so_far = 0.0;
   };
   long run_iteration(long max_steps) override;
-  // Resets env `e` with a fresh seed into column e of obs_.
-  void start_episode(int e);
+  // Resets env `e` with a fresh seed into column e of `raw`.
+  void start_episode(int e, Matrix& raw);
+  // obs_ from raw_obs_: normalised by the running statistics, or a copy.
+  void observe();
   // Step `t` of the rollout: the first `count` envs (all but at a cut rollout's end) step once
   // with draws from the policy.
   void step_envs(int t, int count);
@@ -63,9 +72,12 @@ class PpoAlgorithm final : public Algorithm {
   RolloutBuffer rollout_;
   ReplayBuffer no_replay_;
   Box box_;
-  Matrix obs_, next_obs_, action_;
+  Matrix raw_obs_, next_raw_, obs_, terminal_, action_;
   Eigen::RowVectorXf value_, log_prob_;
-  std::vector<float> reward_, episode_start_, terminal_obs_;
+  std::vector<float> reward_, episode_start_;
+  RunningMeanStd obs_rms_, return_rms_;
+  Eigen::RowVectorXd returns_;  // discounted return of each env's episode, for return_rms_
+  mutable ObservationNormalizer normalizer_;
   std::vector<StepResult> results_;
   std::vector<Episode> episodes_of_;
   PpoStats stats_;

@@ -39,6 +39,8 @@ void PpoConfig::validate() const {
   require_field(ent_coef >= 0, "ent_coef", ent_coef, "≥ 0");
   require_field(vf_coef >= 0, "vf_coef", vf_coef, "≥ 0");
   require_field(max_grad_norm > 0, "max_grad_norm", max_grad_norm, "> 0");
+  require_field(clip_observations > 0, "clip_observations", clip_observations, "> 0");
+  require_field(clip_rewards > 0, "clip_rewards", clip_rewards, "> 0");
   const long rollout = static_cast<long>(n_steps) * n_envs;
   if (rollout % batch_size != 0) {
     throw std::invalid_argument("batch_size is " + std::to_string(batch_size) +
@@ -67,7 +69,11 @@ ConfigFields PpoConfig::fields() {
           config_field("ent_coef", ent_coef),
           config_field("vf_coef", vf_coef),
           config_field("max_grad_norm", max_grad_norm),
-          config_field("normalize_advantage", normalize_advantage)};
+          config_field("normalize_advantage", normalize_advantage),
+          config_field("normalize_observations", normalize_observations),
+          config_field("normalize_rewards", normalize_rewards),
+          config_field("clip_observations", clip_observations),
+          config_field("clip_rewards", clip_rewards)};
 }
 
 PpoLearner::PpoLearner(int obs_dim, int act_dim, const PpoConfig& config, Rng& rng)

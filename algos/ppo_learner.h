@@ -37,6 +37,13 @@ struct PpoConfig {
   float vf_coef = 0.5f;             ///< Weight of the value loss.
   float max_grad_norm = 0.5f;       ///< Clip of the global gradient norm.
   bool normalize_advantage = true;  ///< Advantages standardised per minibatch.
+  /// Observations normalised by their running mean and variance, clipped to ±clip_observations,
+  /// as VecNormalize; the statistics are saved with the policy.
+  bool normalize_observations = false;
+  /// Rewards divided by the running std of the discounted return, clipped to ±clip_rewards.
+  bool normalize_rewards = false;
+  float clip_observations = 10.0f;  ///< VecNormalize's clip_obs.
+  float clip_rewards = 10.0f;       ///< VecNormalize's clip_reward.
   /// Throws std::invalid_argument naming the field and value when one is out of range, or when
   /// the minibatch size does not divide n_steps × n_envs.
   void validate() const;

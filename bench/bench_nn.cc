@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "algos/ddpg.h"
+#include "algos/sac.h"
 #include "algos/td3.h"
 #include "bench/context.h"
 #include "bench/random_replay.h"
@@ -151,6 +152,40 @@ void BM_DdpgUpdate(benchmark::State& state) {
   learner_update<aerl::Ddpg, aerl::DdpgConfig>(state, 1);
 }
 BENCHMARK(BM_DdpgUpdate)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// FLOPs of one SAC update's products on a batch of `n`: the actor at s' and at s, both target
+// critics at s', both critics' regression steps, both critics again at (s, ã) with their backward
+// passes to their inputs, and the actor's backward pass.
+double sac_update_flops(const aerl::Sac& learner, int n) {
+  const aerl::Mlp& pi = learner.actor();
+  double flops = 2 * pi.forward_flops(n) + pi.backward_flops(n, false);
+  for (int i = 0; i < learner.critic_count(); ++i) {
+    const aerl::Mlp& q = learner.critic(i);
+    flops += learner.target_critic(i).forward_flops(n) + 2 * q.forward_flops(n) +
+             q.backward_flops(n, false) + q.backward_flops(n, true);
+  }
+  return flops;
+}
+
+// SAC with the paper's settings: 256-256 actor [μ; log σ] and twin critics with targets, α
+// learned, batch 256, on range(0) threads; the shapes of BM_Td3Update.
+void BM_SacUpdate(benchmark::State& state) {
+  aerl::set_threads(static_cast<int>(state.range(0)));
+  const int obs = 17, act = 6;
+  aerl::SacConfig config;
+  config.base.buffer_size = 100'000;
+  aerl::Sac learner(obs, act, config, aerl::Rng(4));
+  aerl::ReplayBuffer buffer = aerl::bench::random_replay(100'000, obs, act, 5);
+  for (auto _ : state) learner.update(buffer);
+  state.SetItemsProcessed(state.iterations());
+  set_gflops(state, sac_update_flops(learner, config.base.batch_size));
+}
+BENCHMARK(BM_SacUpdate)
     ->ArgName("threads")
     ->Arg(1)
     ->Arg(2)

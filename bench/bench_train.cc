@@ -2,7 +2,8 @@
 // (256-256, batch 256, one update per environment step), against the bare TD3 update of the
 // same shapes measured in the same run: the ratio is what acting, stepping and storing add; both
 // on 1 and 2 threads. And the wall-clock time of one AERL generation (10 individuals, early
-// termination as the preset has it) on 1 and 2 threads.
+// termination as the preset has it) on 1 and 2 threads. And PPO's environment steps per second,
+// rollout and training together, with 4 envs on 1 and 2 threads.
 
 #include <benchmark/benchmark.h>
 
@@ -77,6 +78,18 @@ void aerl_generation(benchmark::State& state, const aerl::EnvEntry* entry) {
       benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kAvgIterations);
 }
 
+// PPO's iterations (a rollout of 4 envs × 256 steps, then 10 epochs of minibatches of 64) on
+// range(0) threads, with the preset's networks: env steps per second of the whole loop.
+void ppo_iteration(benchmark::State& state, const aerl::EnvEntry* entry) {
+  aerl::set_threads(static_cast<int>(state.range(0)));
+  aerl::Experiment e = aerl::make_experiment(
+      {.algo = "ppo", .env = entry->id, .seed = 1, .overrides = {"n_envs=4", "n_steps=256"}});
+  e.algorithm->iterate();
+  long steps = 0;
+  for (auto _ : state) steps += e.algorithm->iterate();
+  state.SetItemsProcessed(steps);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -103,6 +116,17 @@ int main(int argc, char** argv) {
       }
       const std::string name = "BM_TrainTd3/" + entry.id + "/threads:";
       reporter.add_ratio(entry.id + " training, 2 threads / 1", name + "2/real_time",
+                         name + "1/real_time", aerl::bench::RatioReporter::Kind::speedup);
+    }
+    if (entry.id == "Pendulum-v1" || entry.id == "HalfCheetahBulletEnv-v0") {
+      benchmark::RegisterBenchmark(("BM_PpoIteration/" + entry.id).c_str(), ppo_iteration, &entry)
+          ->ArgName("threads")
+          ->Arg(1)
+          ->Arg(2)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+      const std::string name = "BM_PpoIteration/" + entry.id + "/threads:";
+      reporter.add_ratio("PPO " + entry.id + " (4 envs), 2 threads / 1", name + "2/real_time",
                          name + "1/real_time", aerl::bench::RatioReporter::Kind::speedup);
     }
     if (entry.id == "HalfCheetahBulletEnv-v0") {

@@ -1,6 +1,8 @@
 #include "core/checkpoint.h"
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -17,8 +19,10 @@ namespace {
 static_assert(std::endian::native == std::endian::little, "checkpoints are little-endian");
 
 constexpr char kMagic[8] = {'A', 'E', 'R', 'L', 'M', 'L', 'P', '\0'};
-// Version 2 records the env id; version 1 files (without it) still load.
-constexpr std::uint32_t kVersion = 2;
+// Version 2 records the env id, version 3 an observation normaliser too (written only when there
+// is one); version 1 files (without an env id) still load.
+constexpr std::uint32_t kVersion = 3;
+constexpr std::uint8_t kHasNormalizer = 1;
 constexpr std::uint32_t kMaxEnvIdLength = 256;
 // Larger widths or depths are taken as a corrupted header, not a network.
 constexpr std::uint32_t kMaxSizes = 64;
@@ -65,10 +69,11 @@ class Reader {
   std::size_t pos_ = 0;
 };
 
-std::vector<unsigned char> header_bytes(const Mlp& net, const std::string& env_id) {
+std::vector<unsigned char> header_bytes(const Mlp& net, const std::string& env_id,
+                                        const ObservationNormalizer* normalizer) {
   std::vector<unsigned char> out(kMagic, kMagic + sizeof kMagic);
   const MlpSpec& spec = net.spec();
-  put<std::uint32_t>(out, kVersion);
+  put<std::uint32_t>(out, normalizer != nullptr ? 3 : 2);
   put<std::uint32_t>(out, static_cast<std::uint32_t>(env_id.size()));
   out.insert(out.end(), env_id.begin(), env_id.end());
   put<std::uint32_t>(out, static_cast<std::uint32_t>(spec.sizes.size()));
@@ -76,17 +81,31 @@ std::vector<unsigned char> header_bytes(const Mlp& net, const std::string& env_i
   put<std::uint8_t>(out, static_cast<std::uint8_t>(spec.hidden));
   put<std::uint8_t>(out, static_cast<std::uint8_t>(spec.output));
   put<std::uint8_t>(out, spec.layer_norm ? 1 : 0);
-  put<std::uint8_t>(out, 0);
+  put<std::uint8_t>(out, normalizer != nullptr ? kHasNormalizer : 0);
   put<std::uint64_t>(out, net.parameter_count());
+  if (normalizer != nullptr) {
+    put<float>(out, normalizer->clip);
+    put<double>(out, normalizer->epsilon);
+    for (const Eigen::VectorXd* v : {&normalizer->mean, &normalizer->var}) {
+      for (double x : *v) put<double>(out, x);
+    }
+  }
   return out;
 }
 
 }  // namespace
 
-void save_checkpoint(const std::filesystem::path& path, const Mlp& net, const std::string& env_id) {
+void save_checkpoint(const std::filesystem::path& path, const Mlp& net, const std::string& env_id,
+                     const ObservationNormalizer* normalizer) {
   if (env_id.size() > kMaxEnvIdLength)
     throw std::runtime_error("env id '" + env_id + "' is too long for a checkpoint");
-  std::vector<unsigned char> bytes = header_bytes(net, env_id);
+  if (normalizer != nullptr &&
+      (normalizer->mean.size() != net.input_size() || normalizer->var.size() != net.input_size())) {
+    throw std::invalid_argument(
+        "an observation normaliser of " + std::to_string(normalizer->mean.size()) +
+        " components for a network of " + std::to_string(net.input_size()) + " inputs");
+  }
+  std::vector<unsigned char> bytes = header_bytes(net, env_id, normalizer);
   const auto params = net.parameters();
   const auto* p = reinterpret_cast<const unsigned char*>(params.data());
   const std::size_t param_bytes = params.size() * sizeof(float);
@@ -122,7 +141,7 @@ Checkpoint parse_checkpoint(std::span<const unsigned char> bytes, const std::str
     throw std::runtime_error("'" + name + "' is not an AERL checkpoint (bad magic)");
   }
   const auto version = r.get<std::uint32_t>("version");
-  if (version != 1 && version != kVersion) {
+  if (version < 1 || version > kVersion) {
     throw std::runtime_error("checkpoint '" + name + "' has version " + std::to_string(version) +
                              ", this build reads versions 1 to " + std::to_string(kVersion));
   }
@@ -155,10 +174,10 @@ Checkpoint parse_checkpoint(std::span<const unsigned char> bytes, const std::str
   const auto hidden = r.get<std::uint8_t>("hidden activation");
   const auto output = r.get<std::uint8_t>("output activation");
   const auto norm = r.get<std::uint8_t>("layer norm");
-  const auto reserved = r.get<std::uint8_t>("reserved");
-  if (hidden > 3 || output > 2 || norm > 1 || reserved != 0) {
+  const auto flags = r.get<std::uint8_t>("flags");
+  if (hidden > 3 || output > 2 || norm > 1 || flags > (version >= 3 ? kHasNormalizer : 0)) {
     throw std::runtime_error("checkpoint '" + name +
-                             "' has an invalid activation or layer-norm byte");
+                             "' has an invalid activation, layer-norm or flags byte");
   }
   spec.hidden = static_cast<Activation>(hidden);
   spec.output = static_cast<OutputActivation>(output);
@@ -169,6 +188,25 @@ Checkpoint parse_checkpoint(std::span<const unsigned char> bytes, const std::str
     throw std::runtime_error("checkpoint '" + name + "' declares " + std::to_string(count) +
                              " parameters, its layer shape has " +
                              std::to_string(spec.parameter_count()));
+  }
+  std::optional<ObservationNormalizer> normalizer;
+  if (flags == kHasNormalizer) {
+    ObservationNormalizer n;
+    n.clip = r.get<float>("normaliser clip");
+    n.epsilon = r.get<double>("normaliser epsilon");
+    const int width = spec.sizes.front();
+    n.mean.resize(width);
+    n.var.resize(width);
+    for (double& x : n.mean) x = r.get<double>("normaliser mean");
+    for (double& x : n.var) x = r.get<double>("normaliser variance");
+    const auto bad = [](double x) { return !std::isfinite(x); };
+    if (!(n.clip > 0) || !std::isfinite(n.clip) || !(n.epsilon >= 0) || bad(n.epsilon) ||
+        std::any_of(n.mean.begin(), n.mean.end(), bad) ||
+        std::any_of(n.var.begin(), n.var.end(),
+                    [](double v) { return !(v >= 0) || !std::isfinite(v); })) {
+      throw std::runtime_error("checkpoint '" + name + "' has an invalid observation normaliser");
+    }
+    normalizer = std::move(n);
   }
   const std::size_t header_end = r.position();
   const auto checksum = r.get<std::uint64_t>("checksum");
@@ -185,7 +223,7 @@ Checkpoint parse_checkpoint(std::span<const unsigned char> bytes, const std::str
   }
   Mlp net(spec);
   std::memcpy(net.parameters().data(), p, param_bytes);
-  return {std::move(net), std::move(env_id)};
+  return {std::move(net), std::move(env_id), std::move(normalizer)};
 }
 
 }  // namespace aerl

@@ -3,7 +3,7 @@
 ///
 /// Layout (little-endian):
 ///   magic    8 bytes  "AERLMLP\0"
-///   version  u32      2 (version 1, read too, has no env id)
+///   version  u32      2, or 3 with an observation normaliser (version 1, read too, has no env id)
 ///   idlen    u32      length of the env id (version 2 only; at most 256)
 ///   id       idlen bytes  the id of the environment the network was trained on (version 2 only)
 ///   n        u32      number of layer widths (input, hidden..., output)
@@ -11,17 +11,20 @@
 ///   hidden   u8       Activation (0 relu, 1 tanh, 2 elu, 3 leaky_relu)
 ///   output   u8       OutputActivation (0 linear, 1 tanh, 2 clip)
 ///   norm     u8       layer norm on hidden layers (0 or 1)
-///   reserved u8       0
+///   flags    u8       0; in version 3, 1: an observation normaliser follows the count
 ///   count    u64      number of parameters (must match the shape)
+///   (version 3) clip f32, epsilon f64, then mean and var, input width × f64 each
 ///   checksum u64      FNV-1a 64 of every byte before it and of the parameter bytes
 ///   params   count × float32, in Mlp::parameters() order
 /// Nothing may follow the parameters.
 
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 
 #include "core/mlp.h"
+#include "core/observation_normalizer.h"
 
 namespace aerl {
 
@@ -29,12 +32,15 @@ namespace aerl {
 struct Checkpoint {
   Mlp net;             ///< The network.
   std::string env_id;  ///< The env id it records (empty for a version-1 file, which has none).
+  /// The observation transform the network was trained behind (version 3), if any.
+  std::optional<ObservationNormalizer> normalizer;
 };
 
-/// Writes `net`, trained on environment `env_id`, to `path` through a temporary file in the same
-/// directory renamed onto `path`, so that `path` is never half-written. Throws std::runtime_error
-/// naming the file on failure.
-void save_checkpoint(const std::filesystem::path& path, const Mlp& net, const std::string& env_id);
+/// Writes `net`, trained on environment `env_id` behind `normalizer` (none: null), to `path`
+/// through a temporary file in the same directory renamed onto `path`, so that `path` is never
+/// half-written. Throws std::runtime_error naming the file on failure.
+void save_checkpoint(const std::filesystem::path& path, const Mlp& net, const std::string& env_id,
+                     const ObservationNormalizer* normalizer = nullptr);
 
 /// Reads and validates a checkpoint file. Throws std::runtime_error naming the file and the
 /// problem (not found, not a checkpoint, unsupported version, bad shape, truncated, corrupted,

@@ -6,8 +6,17 @@
 
 namespace aerl {
 
-MlpPolicy::MlpPolicy(std::shared_ptr<Mlp> net, std::size_t observation_size, Box action_space)
-    : net_(std::move(net)), space_(std::move(action_space)) {
+MlpPolicy::MlpPolicy(std::shared_ptr<Mlp> net, std::size_t observation_size, Box action_space,
+                     std::optional<ObservationNormalizer> normalizer)
+    : net_(std::move(net)),
+      space_(std::move(action_space)),
+      normalizer_(std::move(normalizer)),
+      normalized_(normalizer_ ? observation_size : 0) {
+  if (normalizer_ && static_cast<std::size_t>(normalizer_->mean.size()) != observation_size) {
+    throw std::invalid_argument(
+        "observation normaliser of " + std::to_string(normalizer_->mean.size()) +
+        " components, the environment has " + std::to_string(observation_size));
+  }
   if (static_cast<std::size_t>(net_->input_size()) != observation_size ||
       static_cast<std::size_t>(net_->output_size()) != space_.size()) {
     throw std::invalid_argument("policy network maps " + std::to_string(net_->input_size()) +
@@ -24,7 +33,12 @@ MlpPolicy::MlpPolicy(std::shared_ptr<Mlp> net, std::size_t observation_size, Box
 }
 
 void MlpPolicy::act(std::span<const float> observation, std::span<float> action) {
-  net_->forward(observation, action);
+  if (normalizer_) {
+    normalizer_->apply(observation, normalized_);
+    net_->forward(normalized_, action);
+  } else {
+    net_->forward(observation, action);
+  }
   scale_to_box(space_, action);
 }
 

@@ -30,7 +30,8 @@ std::unique_ptr<Policy> make_policy(std::string_view name, const EnvEntry& entry
   }
   const auto spec = entry.spec();
   return std::make_unique<MlpPolicy>(std::make_shared<Mlp>(std::move(checkpoint.net)),
-                                     spec->observation_space.size(), spec->action_space);
+                                     spec->observation_space.size(), spec->action_space,
+                                     std::move(checkpoint.normalizer));
 }
 
 }  // namespace aerl

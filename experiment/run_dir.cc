@@ -171,9 +171,10 @@ void RunDir::append_generations(const std::vector<GenerationRecord>& generations
   for (const GenerationRecord& g : generations) generations_->append(g.values());
 }
 
-void RunDir::save_checkpoints(const Mlp& actor, const std::string& env_id, bool best) const {
-  save_checkpoint(path() / kLastCheckpoint, actor, env_id);
-  if (best) save_checkpoint(path() / kBestCheckpoint, actor, env_id);
+void RunDir::save_checkpoints(const Mlp& actor, const std::string& env_id, bool best,
+                              const ObservationNormalizer* normalizer) const {
+  save_checkpoint(path() / kLastCheckpoint, actor, env_id, normalizer);
+  if (best) save_checkpoint(path() / kBestCheckpoint, actor, env_id, normalizer);
 }
 
 bool holds_run(const fs::path& dir) { return fs::exists(dir / kProgressFile); }

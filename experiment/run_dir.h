@@ -83,8 +83,10 @@ class RunDir {
   }
   /// Appends one row of sigma.csv per generation.
   void append_generations(const std::vector<GenerationRecord>& generations);
-  /// Writes last.ckpt, and best.ckpt too when `best`, recording `env_id`.
-  void save_checkpoints(const Mlp& actor, const std::string& env_id, bool best) const;
+  /// Writes last.ckpt, and best.ckpt too when `best`, recording `env_id` and the observation
+  /// transform `normalizer` (none: null).
+  void save_checkpoints(const Mlp& actor, const std::string& env_id, bool best,
+                        const ObservationNormalizer* normalizer = nullptr) const;
 
  private:
   RunLog log_;

@@ -192,8 +192,10 @@ class ActiveLoop {
   // checkpoints.
   void evaluate() {
     const EnvSpec& spec = eval_env_.spec();
+    const ObservationNormalizer* normalizer = algorithm_.observation_normalizer();
     MlpPolicy policy(std::make_shared<Mlp>(algorithm_.evaluation_actor()),
-                     spec.observation_space.size(), spec.action_space);
+                     spec.observation_space.size(), spec.action_space,
+                     normalizer ? std::optional(*normalizer) : std::nullopt);
     std::vector<Episode> episodes;
     for (int k = 0; k < config_.eval_episodes; ++k) {
       episodes.push_back(run_episode(eval_env_, policy, loop_.eval_seeds.next_u64()));
@@ -210,7 +212,7 @@ class ActiveLoop {
       loop_.has_best = true;
       loop_.best_mean = stats.mean;
     }
-    dir_.save_checkpoints(algorithm_.evaluation_actor(), spec.id, best);
+    dir_.save_checkpoints(algorithm_.evaluation_actor(), spec.id, best, normalizer);
     loop_.evaluated_at = loop_.steps;
     if (progress_ == ProgressOutput::lines) {
       const double fps = loop_.steps / std::max(wall, 1e-9);

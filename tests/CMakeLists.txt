@@ -46,7 +46,7 @@ endfunction()
 
 aerl_add_test(core_test
   SOURCES core/adam_test.cc core/adaptive_mutation_test.cc core/checkpoint_test.cc core/compute_test.cc
-          core/gaussian_head_test.cc
+          core/gaussian_head_test.cc core/observation_normalizer_test.cc
           core/data_dir_test.cc
           core/early_termination_test.cc core/env_test.cc core/mlp_policy_test.cc core/policy_test.cc
           core/population_test.cc core/replay_buffer_test.cc core/rng_test.cc core/rollout_test.cc

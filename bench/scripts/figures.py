@@ -112,6 +112,12 @@ def targets(d: Path) -> Targets:
             t.add(f"ours ÷ {label}, updates/s, {n} thread{'s' if n > 1 else ''}", r["median"] if r else None,
                   f"≥ {bound}", f"`peers.json`: median [{r['min']:.3f}, {r['max']:.3f}] of {len(peers['rounds'])} rounds"
                   if r else "`peers.json` (`./run.sh peers`)")
+    sac = load(d, "peers-sac.json")
+    for n in (2, 1):
+        r = sac["ratios"].get(f"ours_default_{n}t/sb3_{n}t") if sac else None
+        t.add(f"ours ÷ SB3's SAC train step, updates/s, {n} thread{'s' if n > 1 else ''}", r["median"] if r else None,
+              "≥ 1.5", f"`peers-sac.json`: median [{r['min']:.3f}, {r['max']:.3f}] of {len(sac['rounds'])} rounds"
+              if r else "`peers-sac.json` (`./run.sh peers`)")
     return t
 
 
@@ -172,7 +178,8 @@ def page(d: Path) -> str:
         if "benchmarks" in doc:
             lines += google_benchmark_section(path.name, doc)
     titles = {"builds.json": "this build beside a -march=native one", "mujoco.json": "the robots beside PyBullet and MuJoCo",
-              "peers.json": "TD3's update beside PyTorch and Stable-Baselines3", "python_steps.json": "through Python",
+              "peers.json": "TD3's update beside PyTorch and Stable-Baselines3",
+              "peers-sac.json": "SAC's update beside Stable-Baselines3", "python_steps.json": "through Python",
               "session.json": "the conditions of the `./run.sh bench` session"}
     for path in sorted(d.glob("*.json")):
         doc = json.loads(path.read_text())

@@ -226,6 +226,24 @@ TEST_F(CliTest, PendulumTraceIsReproducedByTheReferenceEquations) {
   EXPECT_LT(worst, 1e-5);
 }
 
+// PPO with normalised observations and rewards: its checkpoints carry the observation statistics
+// (version 3), and a rollout acts behind them.
+TEST_F(CliTest, PpoCheckpointsCarryTheirObservationNormalizer) {
+  const std::string out = (dir_ / "ppo").string();
+  const Result r =
+      run("train --algo ppo --env Pendulum-v1 --steps 2048 --eval-every 2048 --out " + out +
+          " --set n_envs=2 --set n_steps=512 --set normalize_observations=true"
+          " --set normalize_rewards=true --set eval_episodes=1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string ckpt = slurp(dir_ / "ppo" / "last.ckpt");
+  ASSERT_GT(ckpt.size(), 12u);
+  EXPECT_EQ(ckpt[8], 3) << "checkpoint version";
+  const Result replay =
+      run("rollout --env Pendulum-v1 --episodes 1 --json --policy " + out + "/last.ckpt");
+  ASSERT_EQ(replay.code, 0) << replay.err;
+  EXPECT_EQ(nlohmann::json::parse(replay.out)["episodes"].size(), 1u);
+}
+
 TEST_F(CliTest, TrainWritesACompleteRunThatRolloutReplays) {
   const std::string out = (dir_ / "run").string();
   const Result r =

@@ -56,8 +56,10 @@ std::vector<std::string> run_arguments(const std::string& algo) {
   for (const char* kv : {"snapshot_every=300", "actor_hidden=[16,16]", "critic_hidden=[16,16]"})
     args.insert(args.end(), {"--set", kv});
   if (algo == "ppo") {
-    // Two envs, rollouts of 2 × 100 steps: every snapshot is taken mid-episode.
-    for (const char* kv : {"n_envs=2", "n_steps=100", "batch_size=20", "n_epochs=2"})
+    // Two envs, rollouts of 2 × 100 steps: every snapshot is taken mid-episode; the running
+    // statistics of observations and returns are part of the state.
+    for (const char* kv : {"n_envs=2", "n_steps=100", "batch_size=20", "n_epochs=2",
+                           "normalize_observations=true", "normalize_rewards=true"})
       args.insert(args.end(), {"--set", kv});
     return args;
   }

@@ -71,6 +71,35 @@ TEST_F(CheckpointTest, RoundTripKeepsShapeEnvIdAndEveryParameter) {
   }
 }
 
+TEST_F(CheckpointTest, VersionThreeCarriesTheObservationNormalizer) {
+  const ObservationNormalizer normalizer{.mean = Eigen::Vector4d(0.5, -1, 2, 0),
+                                         .var = Eigen::Vector4d(1, 4, 0.25, 9),
+                                         .clip = 5.0f,
+                                         .epsilon = 1e-8};
+  save_checkpoint(path_, net_, kEnvId, &normalizer);
+  const std::vector<char> bytes = read(path_);
+  EXPECT_EQ(bytes[kVersionAt], 3);
+  EXPECT_EQ(bytes.size(), bytes_.size() + 4 + 8 + 2 * 4 * 8);
+  const Checkpoint checkpoint = load_checkpoint(path_);
+  ASSERT_TRUE(checkpoint.normalizer.has_value());
+  EXPECT_EQ(*checkpoint.normalizer, normalizer);
+  // Without one, the file is version 2, as before.
+  EXPECT_EQ(bytes_[kVersionAt], 2);
+  // A negative variance is refused, naming the normaliser.
+  std::vector<char> bad = bytes;
+  const std::size_t first_var = kFlagsAt + 4 + 8 + 4 + 8 + 4 * 8;
+  for (int b = 0; b < 8; ++b) bad[first_var + b] = 0;
+  bad[first_var + 6] = static_cast<char>(0xf0);
+  bad[first_var + 7] = static_cast<char>(0xbf);  // sign and exponent bits of −1.0
+  write(bad);
+  expect_error("invalid observation normaliser");
+  // The flag is refused in a version-2 file.
+  bad = bytes_;
+  bad[kFlagsAt + 3] = 1;
+  write(bad);
+  expect_error("invalid activation, layer-norm or flags byte");
+}
+
 TEST_F(CheckpointTest, MissingFile) {
   fs::remove(path_);
   expect_error("not found");

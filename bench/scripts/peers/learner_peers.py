@@ -1,7 +1,7 @@
-"""TD3 updates per second of ours (bench_nn's BM_Td3Update) beside the same update in PyTorch and
-Stable-Baselines3's TD3 train step, all on the CPU, measured in one run: each round times ours
-(each build given) at each thread count, then PyTorch at each, then SB3 at each, one after
-another, and the ratios (ours ÷ peer at the same thread count) are taken within a round, so that
+"""A learner's updates per second of ours (bench_nn's BM_Td3Update or BM_SacUpdate) beside
+Stable-Baselines3's train step of the same algorithm and, for TD3, the same update in plain
+PyTorch, all on the CPU, measured in one run: each round times ours (each build given) at each
+thread count, then PyTorch at each (TD3), then SB3 at each, one after another, and the ratios (ours ÷ peer at the same thread count) are taken within a round, so that
 a change of the machine's load between rounds cancels. Rates are per wall second; per CPU second
 too for one thread, which a loaded machine disturbs less. Writes one JSON document (rounds, medians, ratios, load averages, builds,
 versions) and prints a Markdown table.
@@ -24,8 +24,19 @@ import stable_baselines3
 import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+import sb3_sac  # noqa: E402
 import sb3_td3  # noqa: E402
 import torch_td3  # noqa: E402
+
+# Per algorithm: our benchmark, SB3's model, whether the plain-PyTorch peer exists, what is timed.
+ALGORITHMS = {
+    "td3": {"benchmark": "BM_Td3Update", "sb3": sb3_td3, "torch": True,
+            "what": "TD3 updates/s: bench_nn BM_Td3Update (ours) beside PyTorch and SB3 on the CPU, "
+                    "obs 17, act 6, 256-256 actor and twin critics, batch 256, Adam 3e-4, delay 2, smoothing 0.2/0.5"},
+    "sac": {"benchmark": "BM_SacUpdate", "sb3": sb3_sac, "torch": False,
+            "what": "SAC updates/s: bench_nn BM_SacUpdate (ours) beside SB3's SAC.train on the CPU, "
+                    "obs 17, act 6, 256-256 actor and twin critics, batch 256, Adam 3e-4, learned temperature"},
+}
 
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -53,16 +64,16 @@ def time_updates(update, min_time: float, warmup: int = 10) -> dict:
     return {"updates": n, "wall_s": wall, "cpu_s": cpu, "updates_per_s": n / wall}
 
 
-def ours(bench_nn: Path, threads: int, min_time: float) -> dict:
-    """BM_Td3Update/threads:`threads` of `bench_nn`, run with --benchmark_format=json: updates per
+def ours(bench_nn: Path, benchmark: str, threads: int, min_time: float) -> dict:
+    """`benchmark`/threads:`threads` of `bench_nn`, run with --benchmark_format=json: updates per
     wall second (and per CPU second) and the benchmark's own context."""
-    name = f"BM_Td3Update/threads:{threads}/real_time"
+    name = f"{benchmark}/threads:{threads}/real_time"
     r = subprocess.run([str(bench_nn), f"--benchmark_filter=^{name}$", "--benchmark_format=json",
                         f"--benchmark_min_time={min_time}"], check=True, capture_output=True, text=True)
     doc = json.loads(r.stdout)
     runs = [b for b in doc["benchmarks"] if b["name"] == name]
     if len(runs) != 1:
-        raise SystemExit(f"td3_peers: {bench_nn} has no benchmark {name}")
+        raise SystemExit(f"learner_peers: {bench_nn} has no benchmark {name}")
     run = runs[0]
     scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[run["time_unit"]]
     return {"updates": run["iterations"], "updates_per_s": 1.0 / (run["real_time"] * scale),
@@ -87,19 +98,22 @@ def build_label(flags: dict) -> str:
     return "native" if flags.get("AERL_NATIVE", "OFF").upper() in ("ON", "1", "TRUE") else "default"
 
 
-def measure_round(builds: dict, threads: list, min_time: float) -> dict:
-    """One round: ours (each build), PyTorch and SB3, each at every thread count, with the load
-    average before."""
+def measure_round(algo: dict, builds: dict, threads: list, min_time: float) -> dict:
+    """One round: ours (each build), PyTorch (TD3) and SB3, each at every thread count, with the
+    load average before."""
     row = {"load_average": list(os.getloadavg()),
-           "ours": {label: {str(n): ours(path, n, min_time) for n in threads} for label, path in builds.items()},
-           "torch": {}, "sb3": {}}
+           "ours": {label: {str(n): ours(path, algo["benchmark"], n, min_time) for n in threads}
+                    for label, path in builds.items()},
+           "sb3": {}}
+    if algo["torch"]:
+        row["torch"] = {}
+        for n in threads:
+            torch.set_num_threads(n)
+            learner = torch_td3.TorchTd3(seed=0)
+            row["torch"][str(n)] = time_updates(learner.update, min_time)
     for n in threads:
         torch.set_num_threads(n)
-        learner = torch_td3.TorchTd3(seed=0)
-        row["torch"][str(n)] = time_updates(learner.update, min_time)
-    for n in threads:
-        torch.set_num_threads(n)
-        model = sb3_td3.make_model(seed=0)
+        model = algo["sb3"].make_model(seed=0)
         # One train call of 8 gradient steps per timed call: SB3's per-call overhead (learning-rate
         # update, logging) is spread as in training with gradient_steps > 1.
         steps = 8
@@ -113,10 +127,11 @@ def measure_round(builds: dict, threads: list, min_time: float) -> dict:
 def summarise(rounds: list, builds: dict, threads: list) -> dict:
     """Medians over rounds of each rate and of each within-round ratio ours ÷ peer."""
     med, ratios = {}, {}
+    peers = [p for p in ("torch", "sb3") if p in rounds[0]]
     for label in builds:
         for n in threads:
             med[f"ours_{label}_{n}t"] = statistics.median(r["ours"][label][str(n)]["updates_per_s"] for r in rounds)
-    for peer in ("torch", "sb3"):
+    for peer in peers:
         for n in threads:
             key = f"{peer}_{n}t"
             med[key] = statistics.median(r[peer][str(n)]["updates_per_s"] for r in rounds)
@@ -129,7 +144,7 @@ def summarise(rounds: list, builds: dict, threads: list) -> dict:
     # several (their CPU time counts waiting threads that spin).
     cpu_ratios = {}
     for label in builds:
-        for peer in ("torch", "sb3"):
+        for peer in peers:
             if "1" in rounds[0][peer]:
                 per_round = [r["ours"][label]["1"]["updates_per_cpu_s"] / (r[peer]["1"]["updates"] / r[peer]["1"]["cpu_s"])
                              for r in rounds]
@@ -142,12 +157,14 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--bench-nn", type=Path, required=True, action="append",
                         help="a built bench_nn program; repeat for several builds (default and AERL_NATIVE=1)")
-    parser.add_argument("--out", type=Path, required=True, help="JSON file to write (peers.json)")
+    parser.add_argument("--algo", choices=sorted(ALGORITHMS), default="td3",
+                        help="the learner whose update is timed (default td3)")
+    parser.add_argument("--out", type=Path, required=True, help="JSON file to write (peers.json, peers-sac.json)")
     parser.add_argument("--machine", default=platform.node(), help="machine name recorded in the JSON")
     parser.add_argument("--rounds", type=int, default=3, help="rounds of measurements (default 3)")
     parser.add_argument("--min-time", type=float, default=3.0, help="seconds per measurement (default 3)")
     parser.add_argument("--threads", type=int, nargs="+", default=[2, 1],
-                        help="thread counts of every implementation (ours: BM_Td3Update/threads:N; "
+                        help="thread counts of every implementation (ours: BM_<Algo>Update/threads:N; "
                              "PyTorch: torch.set_num_threads), default 2 1")
     args = parser.parse_args()
     builds, flags = {}, {}
@@ -161,20 +178,21 @@ def main() -> int:
     if args.rounds < 1 or args.min_time <= 0 or any(n < 1 for n in args.threads):
         parser.error("--rounds and --threads must be ≥ 1, --min-time > 0")
 
+    algo = ALGORITHMS[args.algo]
     started = datetime.now(timezone.utc)
     rounds = []
     for i in range(args.rounds):
-        rounds.append(measure_round(builds, args.threads, args.min_time))
+        rounds.append(measure_round(algo, builds, args.threads, args.min_time))
         r = rounds[-1]
         ourselves = "  ".join(f"ours {label} {n}t {r['ours'][label][str(n)]['updates_per_s']:.1f}"
                               for label in builds for n in args.threads)
-        peers = "  ".join(f"{p} {n}t {r[p][str(n)]['updates_per_s']:.1f}" for p in ("torch", "sb3") for n in args.threads)
+        peers = "  ".join(f"{p} {n}t {r[p][str(n)]['updates_per_s']:.1f}" for p in ("torch", "sb3") if p in r
+                          for n in args.threads)
         print(f"round {i + 1}/{args.rounds} (load {r['load_average'][0]:.2f}): {ourselves}  {peers} updates/s",
               file=sys.stderr)
     summary = summarise(rounds, builds, args.threads)
     doc = {
-        "what": "TD3 updates/s: bench_nn BM_Td3Update (ours) beside PyTorch and SB3 on the CPU, "
-                "obs 17, act 6, 256-256 actor and twin critics, batch 256, Adam 3e-4, delay 2, smoothing 0.2/0.5",
+        "what": algo["what"],
         "machine": args.machine,
         "started": started.isoformat(timespec="seconds"),
         "load_average_end": list(os.getloadavg()),
@@ -201,9 +219,11 @@ def main() -> int:
     print("|---|---|" + "---|" * len(builds))
     for label in builds:
         for n in args.threads:
-            print(f"| ours, {label} build (bench_nn BM_Td3Update), {n} thread{'s' if n > 1 else ''} | "
+            print(f"| ours, {label} build (bench_nn {algo['benchmark']}), {n} thread{'s' if n > 1 else ''} | "
                   f"{med[f'ours_{label}_{n}t']:.1f} |" + " |" * len(builds))
-    for peer, name in (("torch", "PyTorch"), ("sb3", "SB3 TD3.train")):
+    for peer, name in (("torch", "PyTorch"), ("sb3", f"SB3 {args.algo.upper()}.train")):
+        if peer not in rounds[0]:
+            continue
         for n in args.threads:
             cells = ""
             for label in builds:
