@@ -65,8 +65,15 @@ MemoryEstimate estimate_memory(const nlohmann::ordered_json& config, int obs, in
   for (int w : actor) units += w;
   for (int w : critic) units += kCritics * w;
   e.batch = sizeof(float) * kBatchCopies * number(config, "batch_size") * units;
-  // Each transition: observation, next observation, action, reward and the not-done flag.
-  e.buffer = sizeof(float) * number(config, "buffer_size") * (2.0 * obs + act + 2.0);
+  if (config.contains("n_steps")) {
+    // PPO's rollout: per transition the observation, the action, reward, episode start, value,
+    // log-density, advantage and return.
+    e.buffer = sizeof(float) * number(config, "n_steps") * number(config, "n_envs") *
+               (static_cast<double>(obs) + act + 6.0);
+  } else {
+    // Each transition: observation, next observation, action, reward and the not-done flag.
+    e.buffer = sizeof(float) * number(config, "buffer_size") * (2.0 * obs + act + 2.0);
+  }
   return e;
 }
 
@@ -81,7 +88,11 @@ std::string MemoryEstimate::describe(const nlohmann::ordered_json& config) const
            key_text(config, "critic_hidden") +
            (config.contains("population_size") ? ", " + key_text(config, "population_size") : "") +
            ")"},
-      {buffer, "replay buffer " + gigabytes(buffer) + " (" + key_text(config, "buffer_size") + ")"},
+      {buffer,
+       config.contains("n_steps")
+           ? "rollout " + gigabytes(buffer) + " (" + key_text(config, "n_steps") + ", " +
+                 key_text(config, "n_envs") + ")"
+           : "replay buffer " + gigabytes(buffer) + " (" + key_text(config, "buffer_size") + ")"},
       {batch, "minibatch " + gigabytes(batch) + " (" + key_text(config, "batch_size") + ")"}};
   std::stable_sort(parts.begin(), parts.end(),
                    [](const Part& a, const Part& b) { return a.bytes > b.bytes; });

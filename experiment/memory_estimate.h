@@ -14,7 +14,7 @@ struct MemoryEstimate {
   /// actors (actor_hidden, critic_hidden, population_size).
   double networks = 0.0;
   double batch = 0.0;   ///< One minibatch's activations and gradients (batch_size × the widths).
-  double buffer = 0.0;  ///< The replay buffer (buffer_size transitions).
+  double buffer = 0.0;  ///< The replay buffer (buffer_size transitions), or PPO's rollout.
   /// Everything.
   [[nodiscard]] double total() const { return networks + batch + buffer; }
   /// "about 3.6 GB: replay buffer 3.6 GB (buffer_size=100000000), networks …", largest first,

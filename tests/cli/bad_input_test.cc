@@ -76,6 +76,12 @@ const Case kCases[] = {
      "$AERL train --algo ppo --env Pendulum-v1 --steps 10 --set n_steps=100 --set batch_size=64",
      2,
      {"batch_size is 64, which does not divide the rollout's 400 transitions"}},
+    {"PpoRolloutLargerThanTheMachine",
+     "",
+     "$AERL train --algo ppo --env Pendulum-v1 --steps 10 --set n_envs=1024 --set "
+     "n_steps=100000000 --set batch_size=1024",
+     2,
+     {"rollout", "n_steps=100000000", "n_envs=1024"}},
     {"PpoNonPositiveClipRange",
      "",
      "$AERL train --algo ppo --env Pendulum-v1 --steps 10 --set clip_range=0",

@@ -29,6 +29,30 @@ TEST(ExperimentTest, ShippedPresetsResolveForEveryRegisteredEnv) {
   }
 }
 
+// SAC and PPO on every registered env: a few hundred steps each with small networks, updates
+// included, and an evaluation of the actor they would checkpoint.
+TEST(ExperimentTest, SacAndPpoTrainEveryRegisteredEnv) {
+  for (const EnvEntry& entry : env_entries()) {
+    for (const auto& [algo, overrides] :
+         {std::pair<std::string, std::vector<std::string>>{
+              "sac", {"learning_starts=50", "random_steps=50", "batch_size=16"}},
+          {"ppo",
+           {"n_envs=2", "n_steps=64", "batch_size=32", "n_epochs=2",
+            "normalize_observations=true"}}}) {
+      SCOPED_TRACE(algo + " " + entry.id);
+      ExperimentSpec spec{.algo = algo, .env = entry.id, .seed = 1, .overrides = overrides};
+      spec.overrides.insert(spec.overrides.end(), {"actor_hidden=[16]", "critic_hidden=[16]"});
+      Experiment e = make_experiment(spec);
+      long steps = 0;
+      while (steps < 256) steps += e.algorithm->iterate();
+      const Mlp& actor = e.algorithm->evaluation_actor();
+      EXPECT_EQ(actor.output_size(), static_cast<int>(e.env->spec().action_space.size()));
+      const auto p = actor.parameters();
+      EXPECT_TRUE(std::all_of(p.begin(), p.end(), [](float v) { return std::isfinite(v); }));
+    }
+  }
+}
+
 TEST(ExperimentTest, EveryEnvThePresetsNameIsRegistered) {
   for (const std::string& algo : kNames) {
     const YAML::Node root = YAML::LoadFile(data_path("presets/" + algo + ".yml").string());
