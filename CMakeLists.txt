@@ -37,6 +37,6 @@ if(NOT AERL_PYTHON_ONLY)
   # `cmake --install build --prefix P`: the programs in P/bin, the data they read in P/share/aerl
   # (found from the programs' own location; $AERL_DATA_DIR overrides it).
   include(GNUInstallDirs)
-  install(DIRECTORY data/models data/policies data/presets data/reference data/scripts
+  install(DIRECTORY data/models data/policies data/presets data/reference data/scripts data/sweeps
           DESTINATION "${CMAKE_INSTALL_DATADIR}/aerl")
 endif()

@@ -1,7 +1,11 @@
 #include "algos/config_fields.h"
 
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
+
+#include "core/nearest_name.h"
 
 namespace aerl {
 
@@ -23,8 +27,22 @@ void set_config_field(ConfigFields& fields, const std::string& key, const YAML::
     }
   }
   std::string known;
-  for (const ConfigField& field : fields) known += (known.empty() ? "" : ", ") + field.name;
-  throw std::invalid_argument(where + ": unknown key '" + key + "'; known keys: " + known);
+  std::vector<std::string> names;
+  for (const ConfigField& field : fields) {
+    known += (known.empty() ? "" : ", ") + field.name;
+    names.push_back(field.name);
+  }
+  std::string hint = did_you_mean(key, names);
+  // Other libraries' one learning rate: the learners here have one per network.
+  if (hint.empty() && key == "learning_rate") {
+    std::string rates;
+    for (const std::string& name : names) {
+      if (name.ends_with("_lr")) rates += (rates.empty() ? "" : ", ") + name;
+    }
+    if (!rates.empty()) hint = " (this algorithm has a learning rate per network: " + rates + ")";
+  }
+  throw std::invalid_argument(where + ": unknown key '" + key + "'" + hint +
+                              "; known keys: " + known);
 }
 
 void apply_override(ConfigFields& fields, const std::string& assignment) {
@@ -40,6 +58,12 @@ void apply_override(ConfigFields& fields, const std::string& assignment) {
     throw std::invalid_argument("--set " + key + ": cannot read value '" + text + "'");
   }
   set_config_field(fields, key, value, "--set " + key);
+}
+
+double shortest_double(float value) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
+  return std::strtod(std::string(text, end).c_str(), nullptr);
 }
 
 void require_field(bool ok, const char* field, double value, const char* expected) {

@@ -25,6 +25,10 @@ struct ConfigField {
 /// The fields of one or more config structs, by name.
 using ConfigFields = std::vector<ConfigField>;
 
+/// The double of `value`'s shortest decimal form (1e-3f is 0.001, not 0.0010000000474974513):
+/// what config.json records for a float field.
+double shortest_double(float value);
+
 namespace detail {
 template <class T>
 const char* type_name() {
@@ -54,7 +58,13 @@ ConfigField config_field(std::string name, T& ref) {
                                                      detail::type_name<T>());
                        }
                      },
-                     [&ref] { return nlohmann::ordered_json(ref); }};
+                     [&ref] {
+                       if constexpr (std::is_same_v<T, float>) {
+                         return nlohmann::ordered_json(shortest_double(ref));
+                       } else {
+                         return nlohmann::ordered_json(ref);
+                       }
+                     }};
 }
 
 /// A hidden-layer activation field, given by name ("relu", "tanh", "elu", "leaky_relu").

@@ -11,6 +11,7 @@
 #include "cli/number_checks.h"
 #include "cli/version.h"
 #include "core/compute.h"
+#include "core/nearest_name.h"
 #include "experiment/sweep_runner.h"
 
 int main(int argc, char** argv) {
@@ -43,9 +44,13 @@ int main(int argc, char** argv) {
           app.get_subcommands([&](CLI::App* sub) { return sub->get_name() == argv[1]; });
       if (known.empty()) {
         std::string names;
-        for (const CLI::App* sub : app.get_subcommands({})) names += " " + sub->get_name();
-        throw std::invalid_argument(std::string("unknown command '") + argv[1] +
-                                    "'; commands:" + names);
+        std::vector<std::string> commands;
+        for (const CLI::App* sub : app.get_subcommands({})) {
+          names += " " + sub->get_name();
+          commands.push_back(sub->get_name());
+        }
+        throw std::invalid_argument(std::string("unknown command '") + argv[1] + "'" +
+                                    aerl::did_you_mean(argv[1], commands) + "; commands:" + names);
       }
     }
     app.parse(argc, argv);
@@ -59,7 +64,15 @@ int main(int argc, char** argv) {
     return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::cerr << "aerl: " << e.what() << " (see aerl --help)\n";
+    // The help that lists the options in question: the command's own, when one was named.
+    std::string help = "aerl --help";
+    for (int i = 1; i < argc; ++i) {
+      for (const CLI::App* sub : app.get_subcommands({})) {
+        if (sub->get_name() == argv[i]) help = "aerl " + sub->get_name() + " --help";
+      }
+      if (help != "aerl --help") break;
+    }
+    std::cerr << "aerl: " << e.what() << " (see " << help << ")\n";
     return 2;
   } catch (const std::invalid_argument& e) {
     std::cerr << "aerl: " << e.what() << '\n';

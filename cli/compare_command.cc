@@ -19,6 +19,7 @@
 #include "experiment/run_dir.h"
 #include "experiment/sweep.h"
 #include "experiment/training.h"
+#include "report/number_text.h"
 
 namespace aerl::cli {
 namespace {
@@ -131,14 +132,15 @@ void run(const CompareOptions& c) {
               "wall s", "steps", "RL steps", "pop steps", "stopped", "pop steps saved");
   for (const auto& [entry, s] : rows) {
     const TrainResult& r = s.result;
-    char score[32], saved[32];
-    std::snprintf(score, sizeof score, "%.1f ± %.1f", r.final_eval_mean, r.final_eval_std);
+    const std::string score =
+        right_aligned(fixed(r.final_eval_mean) + " ± " + fixed(r.final_eval_std), 20);
+    char saved[32];
     const StepAccount& a = s.steps;
     std::snprintf(saved, sizeof saved, "%ld (%.1f%%)", a.pop_steps_saved,
                   100.0 * a.saved_fraction());
-    std::printf("%-34s %20s %10.1f %8.1f %9ld %9ld %9ld %8ld %16s\n", entry.c_str(), score,
-                r.best_eval_mean, r.wall_s, r.steps, a.rl_steps, a.pop_steps, a.evals_stopped,
-                saved);
+    std::printf("%-34s %s %10s %8.1f %9ld %9ld %9ld %8ld %16s\n", entry.c_str(), score.c_str(),
+                fixed(r.best_eval_mean).c_str(), r.wall_s, r.steps, a.rl_steps, a.pop_steps,
+                a.evals_stopped, saved);
   }
 }
 

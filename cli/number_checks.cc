@@ -25,7 +25,8 @@ CLI::Validator at_least_one() {
         if (parse_whole(text, value) && value >= 1) return "";
         return "must be an integer ≥ 1, got '" + text + "'";
       },
-      "≥ 1", "AT_LEAST_ONE");
+      // ASCII: CLI11 aligns the help's columns by bytes, and "≥" is three.
+      ">= 1", "AT_LEAST_ONE");
 }
 
 CLI::Validator seed_range() {

@@ -22,10 +22,12 @@ struct ReportCommand {
   std::vector<std::filesystem::path> paths;
   std::filesystem::path out;
   bool no_plots = false;
+  bool skip_duplicates = false;
 };
 
 void run(const ReportCommand& c) {
-  const std::vector<RunRecord> runs = collect_runs(c.paths);
+  std::vector<RunRecord> runs = collect_runs(c.paths);
+  if (c.skip_duplicates) skip_duplicate_seeds(runs);
   if (c.out.empty()) {
     std::fputs(markdown_table(group_runs(runs)).c_str(), stdout);
     return;
@@ -49,11 +51,16 @@ void add_report_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("report",
                                  "Tabulate runs (Markdown); with --out, write a report: Table 1 "
                                  "beside the paper, learning curves, σ, steps");
-  cmd->add_option("runs", c->paths, "Run directories, or directories holding run directories")
+  cmd->add_option("runs", c->paths,
+                  "Run directories, or directories holding run directories (or, one level down, "
+                  "directories of them, as `aerl compare` writes)")
       ->required();
   cmd->add_option(
       "--out", c->out,
       "Write the report into this directory: index.html, report.md, data/figures.json, PNGs");
+  cmd->add_flag("--skip-duplicates", c->skip_duplicates,
+                "Of several runs of the same seed, variant, env and budget, keep the newest (each "
+                "skipped one is named); without it such runs are refused");
   cmd->add_flag("--no-plots", c->no_plots,
                 "With --out: write the tables and the figures' data, draw no PNG");
   const BootstrapSettings bootstrap;

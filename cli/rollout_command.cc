@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -17,9 +18,11 @@
 #include "cli/stop_signal.h"
 #include "cli/trace_csv.h"
 #include "core/atomic_file.h"
+#include "core/checkpoint.h"
 #include "core/rollout.h"
 #include "envs/policy_factory.h"
 #include "envs/registry.h"
+#include "report/number_text.h"
 
 namespace aerl::cli {
 namespace {
@@ -44,19 +47,19 @@ std::string ending(const Episode& e) {
 
 void print_text(const RolloutOptions& options, const std::vector<Episode>& episodes) {
   const MeanStd stats = return_stats(episodes);
-  std::cout << options.env << ": " << episodes.size() << " episode(s) of policy '" << options.policy
+  const auto n = static_cast<long>(episodes.size());
+  std::cout << options.env << ": " << count_of(n, "episode") << " of policy '" << options.policy
             << "'\n";
   std::cout << std::right << std::setw(8) << "episode" << std::setw(22) << "seed" << std::setw(14)
             << "return" << std::setw(8) << "length"
             << "  end\n";
   for (std::size_t i = 0; i < episodes.size(); ++i) {
     const Episode& e = episodes[i];
-    std::cout << std::setw(8) << i << std::setw(22) << e.seed << std::setw(14) << std::fixed
-              << std::setprecision(3) << e.total_reward << std::setw(8) << e.length << "  "
-              << ending(e) << '\n';
+    std::cout << std::setw(8) << i << std::setw(22) << e.seed << std::setw(14)
+              << fixed(e.total_reward, 3) << std::setw(8) << e.length << "  " << ending(e) << '\n';
   }
-  std::cout << "mean return " << std::setprecision(3) << stats.mean << " ± " << stats.std
-            << " (std over " << episodes.size() << " episodes)\n";
+  std::cout << "mean return " << mean_spread(stats.mean, stats.std, episodes.size(), 3)
+            << (n > 1 ? " (std over " + count_of(n, "episode") + ")" : "") << '\n';
 }
 
 void print_json(const RolloutOptions& options, const std::vector<Episode>& episodes) {
@@ -75,7 +78,25 @@ void print_json(const RolloutOptions& options, const std::vector<Episode>& episo
   std::cout << j.dump() << '\n';
 }
 
-void run(const RolloutOptions& options) {
+// The env of a rollout: --env, else the one a checkpoint --policy records.
+std::string env_of(const RolloutOptions& options) {
+  if (!options.env.empty()) return options.env;
+  const std::filesystem::path policy(options.policy);
+  if (options.actions.empty() && std::filesystem::is_regular_file(policy)) {
+    const std::string recorded = load_checkpoint(policy).env_id;
+    if (recorded.empty()) {
+      throw std::invalid_argument("--env is required: checkpoint '" + options.policy +
+                                  "' is of version 1, which records no env");
+    }
+    return recorded;
+  }
+  throw std::invalid_argument(
+      "--env is required (it may be left out only with a checkpoint --policy, which records its "
+      "env)");
+}
+
+void run(RolloutOptions options) {
+  options.env = env_of(options);
   const EnvEntry& entry = find_env(options.env);
   if (options.seed > std::numeric_limits<std::uint64_t>::max() -
                          static_cast<std::uint64_t>(options.episodes - 1)) {
@@ -122,7 +143,9 @@ void run(const RolloutOptions& options) {
 void add_rollout_command(CLI::App& app) {
   auto options = std::make_shared<RolloutOptions>();
   auto* cmd = app.add_subcommand("rollout", "Run a policy for some episodes and summarise them");
-  cmd->add_option("--env", options->env, "Environment id (see `aerl envs`)")->required();
+  cmd->add_option("--env", options->env,
+                  "Environment id (see `aerl envs`); by default the one a checkpoint --policy "
+                  "records");
   cmd->add_option("--seed", options->seed, "Seed of the first episode; episode k uses seed+k")
       ->check(seed_range())
       ->capture_default_str();

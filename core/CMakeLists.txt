@@ -12,6 +12,7 @@ add_library(aerl_core
   env.cc
   mlp.cc
   mlp_policy.cc
+  nearest_name.cc
   observation_normalizer.cc
   policy.cc
   population.cc

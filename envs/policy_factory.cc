@@ -9,7 +9,8 @@
 
 namespace aerl {
 
-std::unique_ptr<Policy> make_policy(std::string_view name, const EnvEntry& entry, bool force) {
+std::unique_ptr<Policy> make_policy(std::string_view name, const EnvEntry& entry, bool force,
+                                    std::string_view force_flag) {
   if (name == "zero") return std::make_unique<ZeroPolicy>();
   if (name == "random") return std::make_unique<RandomPolicy>(entry.spec()->action_space);
   if (name == "heuristic") return make_heuristic(entry.id);
@@ -25,8 +26,8 @@ std::unique_ptr<Policy> make_policy(std::string_view name, const EnvEntry& entry
   Checkpoint checkpoint = load_checkpoint(path);
   if (!checkpoint.env_id.empty() && checkpoint.env_id != entry.id && !force) {
     throw std::invalid_argument("checkpoint '" + std::string(name) + "' was trained on " +
-                                checkpoint.env_id + ", not " + entry.id +
-                                "; pass --force to use it anyway");
+                                checkpoint.env_id + ", not " + entry.id + "; pass " +
+                                std::string(force_flag) + " to use it anyway");
   }
   const auto spec = entry.spec();
   return std::make_unique<MlpPolicy>(std::make_shared<Mlp>(std::move(checkpoint.net)),

@@ -3,6 +3,7 @@
 #include <array>
 #include <stdexcept>
 
+#include "core/nearest_name.h"
 #include "envs/box2d/bipedal_walker.h"
 #include "envs/box2d/heuristics.h"
 #include "envs/box2d/lunar_lander.h"
@@ -71,8 +72,10 @@ const EnvEntry& find_env(std::string_view id) {
   for (const auto& entry : kEntries) {
     if (entry.id == id) return entry;
   }
-  throw std::invalid_argument("unknown environment id '" + std::string(id) +
-                              "'; known ids: " + known_ids());
+  std::vector<std::string> ids;
+  for (const auto& entry : kEntries) ids.emplace_back(entry.id);
+  throw std::invalid_argument("unknown environment id '" + std::string(id) + "'" +
+                              did_you_mean(id, ids) + "; known ids: " + known_ids());
 }
 
 std::unique_ptr<Env> make_env(std::string_view id) { return find_env(id).make(); }

@@ -13,6 +13,7 @@
 #include "algos/sac.h"
 #include "algos/td3.h"
 #include "core/data_dir.h"
+#include "core/nearest_name.h"
 #include "envs/registry.h"
 #include "experiment/memory_estimate.h"
 
@@ -137,7 +138,10 @@ const AlgorithmEntry& find_algorithm(const std::string& name) {
   for (const AlgorithmEntry& a : kAlgorithmTable) {
     if (name == a.name) return a;
   }
-  throw std::invalid_argument("unknown algorithm '" + name + "'; expected " + kAlgorithms);
+  std::vector<std::string> names;
+  for (const AlgorithmEntry& a : kAlgorithmTable) names.emplace_back(a.name);
+  throw std::invalid_argument("unknown algorithm '" + name + "'" + did_you_mean(name, names) +
+                              "; expected " + kAlgorithms);
 }
 
 }  // namespace

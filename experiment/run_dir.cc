@@ -119,9 +119,12 @@ RunDir::RunDir(fs::path dir, Mode mode, bool force) : log_(std::move(dir)), lock
     std::string what =
         holds_run(at) ? "already holds a run" : "holds a run's files (" + found.front() + ")";
     if (status) what += " (" + to_string(status->state) + ")";
-    throw std::invalid_argument("run directory '" + at.string() + "' " + what +
-                                "; choose another --out, resume it with `aerl train --resume " +
-                                at.string() + "`, or pass --force to start it anew");
+    // A finished run has nothing to resume: only the advice that works is given.
+    const bool finished = status && status->state == RunState::finished;
+    throw std::invalid_argument(
+        "run directory '" + at.string() + "' " + what + "; choose another --out" +
+        (finished ? "" : ", resume it with `aerl train --resume " + at.string() + "`,") +
+        (finished ? " or pass --force to replace it" : " or pass --force to start it anew"));
   }
   for (const std::string& name : found) fs::remove_all(at / name);
 }
@@ -130,6 +133,8 @@ void RunDir::set_state(RunState state, const std::string& reason) const {
   nlohmann::ordered_json json{{"state", to_string(state)}};
   if (!reason.empty()) json["reason"] = reason;
   log_.write(kStateFile, json.dump(2) + "\n");
+  // A finished run is left without its lock file; a run that may go on keeps it.
+  if (state == RunState::finished) lock_.remove_on_release();
 }
 
 void RunDir::resume_progress(const std::vector<std::string>& algorithm_columns, std::size_t rows) {

@@ -90,7 +90,7 @@ class RunDir {
 
  private:
   RunLog log_;
-  RunLock lock_;
+  mutable RunLock lock_;
   std::optional<RunLog::Table> progress_, generations_;
 };
 

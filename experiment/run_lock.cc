@@ -27,6 +27,7 @@ std::string owner_of(const std::filesystem::path& file) {
 
 RunLock::RunLock(const std::filesystem::path& dir) {
   const std::filesystem::path file = dir / kLockFile;
+  file_ = file;
   fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error("cannot open '" + file.string() + "'");
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
@@ -46,7 +47,9 @@ RunLock::RunLock(const std::filesystem::path& dir) {
 }
 
 RunLock::~RunLock() {
-  if (fd_ >= 0) ::close(fd_);  // releases the lock
+  if (fd_ < 0) return;
+  if (remove_) ::unlink(file_.c_str());
+  ::close(fd_);  // releases the lock
 }
 
 bool is_locked(const std::filesystem::path& dir) {

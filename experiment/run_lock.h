@@ -15,9 +15,14 @@ class RunLock {
   ~RunLock();
   RunLock(const RunLock&) = delete;
   RunLock& operator=(const RunLock&) = delete;
+  /// Makes the release remove the `.lock` file too (a finished run needs none): it is unlinked
+  /// while still held, so that no other process can take a lock on it meanwhile.
+  void remove_on_release() { remove_ = true; }
 
  private:
+  std::filesystem::path file_;
   int fd_ = -1;
+  bool remove_ = false;
 };
 
 /// Whether a process holds the lock of `dir` now.

@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/data_dir.h"
 #include "experiment/config_difference.h"
 #include "experiment/run_dir.h"
 
@@ -97,9 +98,27 @@ long per_env_count(const YAML::Node& node, const std::string& env, const fs::pat
 
 }  // namespace
 
-Sweep read_sweep(const fs::path& file) {
-  if (!fs::is_regular_file(file))
-    throw std::invalid_argument("sweep file '" + file.string() + "' not found");
+fs::path find_sweep_file(const fs::path& file) {
+  if (fs::is_regular_file(file) || file.is_absolute()) return file;
+  // The shipped sweeps as the docs name them (data/sweeps/X.yml) or by file name alone.
+  fs::path within;
+  auto part = file.begin();
+  if (part != file.end() && *part == "data") ++part;
+  for (; part != file.end(); ++part) within /= *part;
+  const std::vector<fs::path> candidates{data_dir() / within,
+                                         data_path("sweeps") / file.filename()};
+  for (const fs::path& c : candidates) {
+    if (fs::is_regular_file(c)) return c;
+  }
+  return file;
+}
+
+Sweep read_sweep(const fs::path& given) {
+  const fs::path file = find_sweep_file(given);
+  if (!fs::is_regular_file(file)) {
+    throw std::invalid_argument("sweep file '" + given.string() + "' not found, here or in " +
+                                data_path("sweeps").string());
+  }
   YAML::Node root;
   try {
     root = YAML::LoadFile(file.string());

@@ -37,7 +37,13 @@ struct Sweep {
   std::vector<SweepJob> jobs;  ///< Every run, in order.
 };
 
-/// Reads and checks `file`: every job's configuration resolved before any runs, labels unique.
+/// `file` if it exists; else, for a relative path, the shipped sweep it names: the path under
+/// the data directory (without a leading data/), or its file name in the data's sweeps/ (so that
+/// `data/sweeps/X.yml` works from any directory with an installed `aerl`); else `file`.
+std::filesystem::path find_sweep_file(const std::filesystem::path& file);
+
+/// Reads and checks `file` (found by find_sweep_file()): every job's configuration resolved
+/// before any runs, labels unique.
 /// Throws std::invalid_argument naming the file and the key (and, for a job whose
 /// configuration is refused, the job) on any problem.
 Sweep read_sweep(const std::filesystem::path& file);

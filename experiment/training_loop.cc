@@ -173,6 +173,7 @@ class ActiveLoop {
     result_.wall_s = elapsed();
     result_.final_eval_mean = loop_.last_mean;
     result_.final_eval_std = loop_.last_std;
+    result_.eval_episodes = config_.eval_episodes;
     result_.best_eval_mean = loop_.best_mean;
     result_.evaluations = static_cast<int>(dir_.progress_rows());
     return result_;
@@ -215,9 +216,8 @@ class ActiveLoop {
     dir_.save_checkpoints(algorithm_.evaluation_actor(), spec.id, best, normalizer);
     loop_.evaluated_at = loop_.steps;
     if (progress_ == ProgressOutput::lines) {
-      const double fps = loop_.steps / std::max(wall, 1e-9);
-      std::fprintf(stderr, "%s: %ld/%ld steps, %.0f steps/s, eval %.1f, ETA %s\n", run_id_.c_str(),
-                   loop_.steps, config_.steps, fps, stats.mean, eta(fps).c_str());
+      std::fprintf(stderr, "%s: %ld/%ld steps, %s, eval %.1f\n", run_id_.c_str(), loop_.steps,
+                   config_.steps, rate_text(wall).c_str(), stats.mean);
     }
   }
 
@@ -245,16 +245,23 @@ class ActiveLoop {
     }
   }
 
+  // "N steps/s, ETA T" once a second of work is behind the rate, else what it waits for: a
+  // rate over the first milliseconds (a batch of random steps before any update) says nothing.
+  [[nodiscard]] std::string rate_text(double wall) const {
+    if (wall < 1.0) return "rate after 1 s";
+    const double fps = loop_.steps / wall;
+    return std::to_string(std::lround(fps)) + " steps/s, ETA " + eta(fps);
+  }
+
   void print_terminal_line() {
     last_print_ = elapsed();
-    const double fps = loop_.steps / std::max(last_print_, 1e-9);
     char eval[48];
     if (loop_.has_best)
       std::snprintf(eval, sizeof eval, "last eval %.1f", loop_.last_mean);
     else
       std::snprintf(eval, sizeof eval, "no evaluation yet");
-    std::fprintf(stderr, "\r%ld/%ld steps  %.0f steps/s  %s  %s left   ", loop_.steps,
-                 config_.steps, fps, eval, eta(fps).c_str());
+    std::fprintf(stderr, "\r%ld/%ld steps, %s, %s   ", loop_.steps, config_.steps,
+                 rate_text(last_print_).c_str(), eval);
   }
 
   const TrainingLoopConfig& config_;

@@ -44,6 +44,7 @@ struct TrainResult {
   double wall_s = 0.0;         ///< Wall-clock seconds.
   double final_eval_mean = 0;  ///< Mean return of the last evaluation.
   double final_eval_std = 0;   ///< Its standard deviation.
+  int eval_episodes = 0;       ///< Episodes of each evaluation.
   double best_eval_mean = 0;   ///< Best evaluation mean (whose actor is best.ckpt).
   bool interrupted = false;    ///< Stopped by a signal before the budget was spent.
   long resumed_at = -1;        ///< The step its snapshot was taken at, when it resumed (else −1).

@@ -4,6 +4,7 @@
 add_library(aerl_report
   bootstrap.cc
   learning_curves.cc
+  number_text.cc
   order_stats.cc
   plot_script.cc
   published_scores.cc

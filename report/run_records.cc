@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "report/number_text.h"
+
 namespace aerl {
 namespace {
 
@@ -137,12 +139,24 @@ std::vector<RunRecord> collect_runs(const std::vector<fs::path>& paths) {
                                "' is neither a run directory nor a directory of runs");
     std::vector<fs::path> dirs;
     long unevaluated = 0;
+    // Runs directly inside, and one level further inside a directory that is no run (the
+    // entries of an `aerl compare`, runs/compare-*/<entry>/).
+    std::vector<fs::path> candidates;
     for (const auto& entry : fs::directory_iterator(p)) {
-      if (!entry.is_directory() || !holds_run(entry.path())) continue;
-      if (has_evaluation(entry.path())) {
-        dirs.push_back(entry.path());
+      if (!entry.is_directory()) continue;
+      if (holds_run(entry.path())) {
+        candidates.push_back(entry.path());
+        continue;
+      }
+      for (const auto& inner : fs::directory_iterator(entry.path())) {
+        if (inner.is_directory() && holds_run(inner.path())) candidates.push_back(inner.path());
+      }
+    }
+    for (const fs::path& dir : candidates) {
+      if (has_evaluation(dir)) {
+        dirs.push_back(dir);
       } else {
-        std::fprintf(stderr, "report: '%s' left out: no evaluation yet\n", entry.path().c_str());
+        std::fprintf(stderr, "report: '%s' left out: no evaluation yet\n", dir.c_str());
         ++unevaluated;
       }
     }
@@ -156,6 +170,33 @@ std::vector<RunRecord> collect_runs(const std::vector<fs::path>& paths) {
     for (const fs::path& d : dirs) add(d);
   }
   return runs;
+}
+
+void skip_duplicate_seeds(std::vector<RunRecord>& runs) {
+  const std::vector<std::string> labels = variant_labels(runs);
+  const auto written = [](const RunRecord& r) {
+    return fs::last_write_time(r.dir / "progress.csv");
+  };
+  // For each (env, label, budget, seed): the newest run's index.
+  std::map<std::tuple<std::string, std::string, long, std::uint64_t>, std::size_t> newest;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto key = std::make_tuple(runs[i].env, labels[i], runs[i].budget, runs[i].seed);
+    const auto [at, inserted] = newest.emplace(key, i);
+    if (!inserted && written(runs[i]) > written(runs[at->second])) at->second = i;
+  }
+  std::vector<RunRecord> kept;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto key = std::make_tuple(runs[i].env, labels[i], runs[i].budget, runs[i].seed);
+    const std::size_t keeper = newest.at(key);
+    if (keeper == i) {
+      kept.push_back(std::move(runs[i]));
+    } else {
+      std::fprintf(stderr, "report: '%s' skipped: seed %llu of %s on %s, as the newer '%s'\n",
+                   runs[i].dir.c_str(), static_cast<unsigned long long>(runs[i].seed),
+                   labels[i].c_str(), runs[i].env.c_str(), runs[keeper].dir.c_str());
+    }
+  }
+  runs = std::move(kept);
 }
 
 std::vector<ReportRow> group_runs(const std::vector<RunRecord>& runs) {
@@ -174,7 +215,7 @@ std::vector<ReportRow> group_runs(const std::vector<RunRecord>& runs) {
           "runs '" + (*twin)->dir.string() + "' and '" + (*(twin + 1))->dir.string() +
           "' are both seed " + std::to_string((*twin)->seed) + " of " + std::get<1>(key) + " on " +
           std::get<0>(key) + " at " + budget_text(std::get<2>(key)) +
-          "; a report counts each seed once");
+          "; a report counts each seed once (pass --skip-duplicates to keep the newer of each)");
     }
     rows.push_back(make_row(members));
     rows.back().label = std::get<1>(key);
@@ -190,8 +231,9 @@ TextTable runs_table(const std::vector<ReportRow>& rows) {
   for (const ReportRow& row : rows) {
     std::string by_seed, sigma;
     for (const SeedResult& s : row.seeds) {
-      by_seed += format("%ss%llu %.1f", by_seed.empty() ? "" : ", ",
-                        static_cast<unsigned long long>(s.seed), s.final_eval);
+      by_seed +=
+          format("%ss%llu ", by_seed.empty() ? "" : ", ", static_cast<unsigned long long>(s.seed)) +
+          fixed(s.final_eval);
       if (!std::isfinite(s.final_eval)) by_seed += " (not a number: the run's score is unusable)";
       if (s.steps < row.budget) by_seed += " (at " + budget_text(s.steps) + ", unfinished)";
       if (s.steps > row.budget) by_seed += " (at " + budget_text(s.steps) + ", past the budget)";
@@ -203,9 +245,9 @@ TextTable runs_table(const std::vector<ReportRow>& rows) {
       }
     }
     table.rows.push_back({row.env, row.label, budget_text(row.budget), by_seed,
-                          format("%.1f ± %.1f", row.final_eval.mean, row.final_eval.std),
-                          format("%.1f ± %.1f", row.late_eval.mean, row.late_eval.std),
-                          format("%.1f", row.best_eval_mean), format("%.0f", row.wall_s_mean),
+                          mean_spread(row.final_eval.mean, row.final_eval.std, row.seeds.size()),
+                          mean_spread(row.late_eval.mean, row.late_eval.std, row.seeds.size()),
+                          fixed(row.best_eval_mean), fixed(row.wall_s_mean, 0),
                           row.saved_fraction ? format("%.1f%%", 100.0 * *row.saved_fraction) : "–",
                           sigma.empty() ? "–" : sigma});
   }

@@ -72,6 +72,11 @@ struct ReportRow {
 /// `runs`. Throws std::invalid_argument naming two runs of one row with the same seed.
 std::vector<ReportRow> group_runs(const std::vector<RunRecord>& runs);
 
+/// Keeps, of the runs that are the same seed of the same variant, env and budget, the one whose
+/// progress.csv was written last, and names each one dropped on stderr (`aerl report
+/// --skip-duplicates`).
+void skip_duplicate_seeds(std::vector<RunRecord>& runs);
+
 /// The rows as a table: env, algorithm, budget, each seed's final evaluation (flagged when it is
 /// not a number, or its steps are short of or past the budget), mean ± std, the last quarter's
 /// mean ± std, best evaluation, wall-clock, population steps saved and each seed's σ path.

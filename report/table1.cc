@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <string>
 
+#include "report/number_text.h"
 #include "report/order_stats.h"
 
 namespace aerl {
@@ -29,9 +30,12 @@ std::string final_steps(const ReportRow& row) {
   return text;
 }
 
-std::string published_cell(const std::optional<PublishedScore>& s, const std::string& env_id) {
+std::string published_cell(const std::optional<PublishedScore>& s, const std::string& env_id,
+                           const std::string& algo) {
   if (!s) return "–";
   std::string text = s->algo + format(" %g ± %g", s->mean, s->std);
+  // The paper's AERL is AERL(DDPG); it gives AERL(TD3) for no classic task.
+  if (algo == "aerl-td3" && s->algo == "AERL(DDPG)") text += " (the paper's AERL: AERL(DDPG))";
   text += s->budget ? " at " + budget_text(*s->budget) : ", budget not stated";
   if (s->mujoco) text += ", MuJoCo engine";
   if (!s->mujoco && s->env != env_id && s->env.find("-v") != std::string::npos)
@@ -55,12 +59,14 @@ TextTable table1(const std::vector<ReportRow>& rows, const PublishedScores& publ
                    "paper (Table 1)", "RL Baselines3 Zoo"}};
   for (const ReportRow& row : rows) {
     const IqmEstimate e = final_iqm(row, settings);
-    table.rows.push_back({row.env, row.label, budget_text(row.budget),
-                          std::to_string(row.seeds.size()), final_steps(row),
-                          format("%.1f ± %.1f", row.final_eval.mean, row.final_eval.std),
-                          format("%.1f [%.1f, %.1f]", e.iqm, e.interval.lo, e.interval.hi),
-                          published_cell(published.paper(row.env, row.algo), row.env),
-                          published_cell(published.zoo(row.env, row.algo), row.env)});
+    table.rows.push_back(
+        {row.env, row.label, budget_text(row.budget), std::to_string(row.seeds.size()),
+         final_steps(row), mean_spread(row.final_eval.mean, row.final_eval.std, row.seeds.size()),
+         row.seeds.size() < 2
+             ? fixed(e.iqm) + " (one seed: no interval)"
+             : fixed(e.iqm) + " [" + fixed(e.interval.lo) + ", " + fixed(e.interval.hi) + "]",
+         published_cell(published.paper(row.env, row.algo), row.env, row.algo),
+         published_cell(published.zoo(row.env, row.algo), row.env, row.algo)});
   }
   return table;
 }

@@ -53,7 +53,8 @@ aerl_add_test(core_test
           core/run_log_test.cc core/spaces_test.cc
   LIBS aerl_core LABELS unit)
 # The test reads the build's default data directory.
-target_compile_definitions(core_test PRIVATE AERL_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_compile_definitions(core_test PRIVATE AERL_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                                            AERL_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
 # Apart, because it replaces the global operator new to count allocations.
 aerl_add_test(mlp_test SOURCES core/mlp_test.cc LIBS aerl_core LABELS unit)
 aerl_add_test(envs_test

@@ -1,5 +1,5 @@
-# Table 1 in small: the five algorithms on two classic tasks, 3 seeds, budgets a 2-core machine
-# finishes in a few hours with two runs at a time, one thread each.
+# Table 1 in small: the five algorithms on two classic tasks, 3 seeds, at small budgets
+# (`aerl sweep data/sweeps/table1-small.yml --list` prints the runs).
 # Run: aerl sweep data/sweeps/table1-small.yml
 root: runs/table1-small
 envs: [Pendulum-v1, LunarLanderContinuous-v3]

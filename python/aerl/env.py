@@ -56,5 +56,12 @@ class AerlEnv(gymnasium.Env):
         observation, reward, terminated, truncated, cause = self._env.step(action)
         return observation, reward, terminated, truncated, ({"truncation": cause} if cause else {})
 
+    def render(self):
+        """There is no rendering: raises NotImplementedError saying what to use instead."""
+        raise NotImplementedError(
+            f"{self.env_id}: AerlEnv does not render; to watch an episode, run the reference env "
+            f"(gymnasium.make(..., render_mode='human'), PyBullet's for the Bullet robots) with the same "
+            f"actions, or record its states with `aerl rollout --env {self.env_id} --trace FILE`")
+
     def __repr__(self):
         return f"AerlEnv({self.env_id!r})"

@@ -34,11 +34,13 @@ class Policy:
         return f"Policy(env_id={self.env_id!r})"
 
 
-def load_policy(path, env=None) -> Policy:
+def load_policy(path, env=None, force=False) -> Policy:
     """The policy of checkpoint `path` (e.g. `runs/td3-Pendulum-v1-s0/best.ckpt` written by
-    `aerl train`), acting in `env` (an id or an AerlEnv); without `env`, the environment of the run
-    directory holding the checkpoint. `path` may also be "zero", "random" or "heuristic" (the env's
-    reference controller), as for `aerl rollout --policy`. ValueError for an unknown env or a
-    network that does not fit it, RuntimeError for a bad checkpoint file (naming the problem)."""
+    `aerl train`, or a shipped `data/policies/<id>.ckpt`), acting in `env` (an id or an AerlEnv);
+    without `env`, the environment the checkpoint records. `force=True` uses a checkpoint trained
+    on another env (if its shapes fit). `path` may also be "zero", "random" or "heuristic" (the
+    env's reference controller, `env` then required), as for `aerl rollout --policy`. ValueError
+    for a missing file, an unknown env or a network that does not fit it, RuntimeError for a bad
+    checkpoint file (naming the problem)."""
     env_id = env.env_id if isinstance(env, AerlEnv) else (env or "")
-    return Policy(_aerl.load_policy(os.fspath(path), env_id))
+    return Policy(_aerl.load_policy(os.fspath(path), env_id, force))

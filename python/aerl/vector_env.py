@@ -61,5 +61,12 @@ class AerlVectorEnv(VectorEnv):
         observations, rewards, terminations, truncations = self._env.step(actions)
         return observations, rewards, terminations, truncations, {}
 
+    def render(self):
+        """There is no rendering: raises NotImplementedError saying what to use instead."""
+        raise NotImplementedError(
+            f"{self.env_id}: AerlVectorEnv does not render; record an episode's states with "
+            f"`aerl rollout --env {self.env_id} --trace FILE`, or run the reference env with "
+            f"render_mode='human'")
+
     def __repr__(self):
         return f"AerlVectorEnv({self.env_id!r}, num_envs={self.num_envs}, num_threads={self.num_threads})"

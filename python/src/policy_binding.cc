@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/checkpoint.h"
 #include "envs/policy_factory.h"
 #include "envs/registry.h"
 #include "experiment/run_dir.h"
@@ -62,21 +63,30 @@ class PyPolicy {
   std::size_t obs_size_, act_size_;
 };
 
-/// The env a checkpoint was trained on, from the run directory that holds it.
+/// The env a checkpoint records (version 2 and later), else the one of the run directory that
+/// holds it.
 std::string env_of_checkpoint(const std::string& name) {
+  if (name == "zero" || name == "random" || name == "heuristic") {
+    throw std::invalid_argument("load_policy('" + name + "'): pass env=ID, the env it acts in");
+  }
+  if (!std::filesystem::exists(name)) {
+    throw std::invalid_argument("load_policy: policy file '" + name + "' not found");
+  }
+  const std::string recorded = load_checkpoint(name).env_id;
+  if (!recorded.empty()) return recorded;
   const std::filesystem::path dir = std::filesystem::path(name).parent_path();
-  if (!std::filesystem::is_regular_file(name) || !holds_run(dir.empty() ? "." : dir)) {
-    throw std::invalid_argument(
-        "load_policy('" + name +
-        "'): no run directory holds it to tell its environment; pass env=ID");
+  if (!holds_run(dir.empty() ? "." : dir)) {
+    throw std::invalid_argument("load_policy('" + name +
+                                "'): a version-1 checkpoint records no env and no run directory "
+                                "holds it; pass env=ID");
   }
   return read_run(dir.empty() ? "." : dir).env;
 }
 
-PyPolicy load_policy(const std::string& name, const std::string& env_id) {
+PyPolicy load_policy(const std::string& name, const std::string& env_id, bool force) {
   const EnvEntry& entry = find_env(env_id.empty() ? env_of_checkpoint(name) : env_id);
   const auto spec = entry.spec();
-  return {make_policy(name, entry), entry.id, spec->observation_space.size(),
+  return {make_policy(name, entry, force, "force=True"), entry.id, spec->observation_space.size(),
           spec->action_space.size()};
 }
 
@@ -92,10 +102,9 @@ void bind_policy(py::module_& m) {
       .def("__call__", &PyPolicy::act, py::arg("observations"),
            "The action (float32, in the env's box) for one observation, or one row per row of a "
            "batch.");
-  m.def(
-      "load_policy", &load_policy, py::arg("name"), py::arg("env_id"),
-      "A checkpoint file (or 'zero', 'random', 'heuristic') acting in `env_id`; with env_id '' the "
-      "env is read from the run directory holding the checkpoint.");
+  m.def("load_policy", &load_policy, py::arg("name"), py::arg("env_id"), py::arg("force") = false,
+        "A checkpoint file (or 'zero', 'random', 'heuristic') acting in `env_id`; with env_id '' "
+        "the env the checkpoint records. `force` uses a checkpoint of another env.");
 }
 
 }  // namespace aerl::python

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -383,11 +384,34 @@ TEST_F(CliTest, TrainSpeaksOncePerEvaluationWhenStderrIsNotATerminal) {
   for (std::string line; std::getline(err, line);) lines.push_back(line);
   ASSERT_EQ(lines.size(), 3u) << r.err;
   EXPECT_EQ(lines[0], out + ": 0/400 steps, no evaluation yet (the first at 200 steps)");
-  const std::regex evaluation(out +
-                              R"(: (200|400)/400 steps, \d+ steps/s, eval -?\d+\.\d, ETA \d+s)");
+  // The rate is shown once a second of work is behind it; this run takes less.
+  const std::regex evaluation(
+      out + R"(: (200|400)/400 steps, (\d+ steps/s, ETA \d+s|rate after 1 s), eval -?\d+\.\d)");
   EXPECT_TRUE(std::regex_match(lines[1], evaluation)) << lines[1];
   EXPECT_TRUE(std::regex_match(lines[2], evaluation)) << lines[2];
   EXPECT_NE(lines[2].find(" 400/400 "), std::string::npos) << lines[2];
+}
+
+// A finished run keeps no lock file and records its float fields in their shortest decimal form;
+// its checkpoint rolls out without --env; the summary counts one snapshot in the singular.
+TEST_F(CliTest, AFinishedRunIsTidyAndItsCheckpointNamesItsEnv) {
+  const std::string out = (dir_ / "tidy").string();
+  const Result r =
+      run("train --algo td3 --env Pendulum-v1 --steps 800 --eval-every 400 --out " + out +
+          " --set actor_hidden=[8] --set critic_hidden=[8] --set eval_episodes=1"
+          " --set snapshot_every=500 --set actor_lr=1e-3");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "tidy" / ".lock"));
+  EXPECT_NE(slurp(dir_ / "tidy" / "config.json").find("\"actor_lr\": 0.001,"), std::string::npos);
+  EXPECT_NE(r.out.find("\n1 snapshot, "), std::string::npos) << r.out;
+  // One evaluation episode: no spread; under a second of work: no rate.
+  EXPECT_EQ(r.out.find("±"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("steps/s"), std::string::npos) << r.out;
+  const Result replay = run("rollout --policy " + out + "/best.ckpt");
+  ASSERT_EQ(replay.code, 0) << replay.err;
+  EXPECT_EQ(replay.out.rfind("Pendulum-v1: 1 episode of policy", 0), 0u) << replay.out;
+  EXPECT_EQ(replay.out.find(" ± "), std::string::npos)
+      << "one episode has no spread: " << replay.out;
 }
 
 // The fixture of the report: two algorithms × two seeds, the AERL runs with a sigma.csv.
@@ -500,6 +524,35 @@ TEST_F(ReportCliTest, NoPlotsWritesTheTablesAndNoImage) {
   for (const auto& entry : fs::directory_iterator(out))
     EXPECT_NE(entry.path().extension(), ".png") << entry.path();
   expect_usage_error("report --no-plots " + (dir_ / "runs").string(), "--no-plots needs --out");
+}
+
+// A second run of one seed is refused with the flag that resolves it; with --skip-duplicates the
+// newer is kept and the older named. A compare's runs (one level down) are included, and a
+// one-seed row shows no spread.
+TEST_F(ReportCliTest, DuplicateSeedsAreSkippedOnRequestAndCompareRunsAreIncluded) {
+  fs::copy(dir_ / "runs" / "td3-s0", dir_ / "runs" / "td3-s0-again", fs::copy_options::recursive);
+  fs::last_write_time(
+      dir_ / "runs" / "td3-s0-again" / "progress.csv",
+      fs::last_write_time(dir_ / "runs" / "td3-s0" / "progress.csv") + std::chrono::seconds(5));
+  const std::string runs = (dir_ / "runs").string();
+  expect_usage_error("report " + runs, "pass --skip-duplicates to keep the newer of each");
+  Result r = run("report --skip-duplicates " + runs);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("'" + (dir_ / "runs" / "td3-s0").string() + "' skipped: seed 0 of td3"),
+            std::string::npos)
+      << r.err;
+  fs::remove_all(dir_ / "runs" / "td3-s0-again");
+  ASSERT_EQ(run("compare --env Pendulum-v1 --steps 200 --eval-every 200 --algos "
+                "ddpg:actor_hidden=[8]:critic_hidden=[8]:eval_episodes=1 --out " +
+                (dir_ / "runs" / "compare-a").string())
+                .code,
+            0);
+  r = run("report " + runs);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::size_t row = r.out.find("| Pendulum-v1 | ddpg | 200 |");
+  ASSERT_NE(row, std::string::npos) << r.out;
+  const std::string line = r.out.substr(row, r.out.find('\n', row) - row);
+  EXPECT_EQ(line.find("±"), std::string::npos) << line;
 }
 
 TEST_F(ReportCliTest, MissingPlottingStackIsOneLineNamingThePackage) {

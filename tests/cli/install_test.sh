@@ -3,7 +3,8 @@
 # moved elsewhere (the data is found from the program's own location, not a compiled-in path),
 # then, with the source tree and its build hidden behind an empty mount (a private mount
 # namespace, where the machine allows one), `aerl --version`, `aerl train` on a Bullet robot, a
-# rollout of a shipped policy and a benchmark program run from there.
+# rollout of a shipped policy, the README's tour (a shipped sweep listed, a checkpoint rolled out
+# without --env) and a benchmark program run from there.
 #
 #   tests/cli/install_test.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
@@ -16,7 +17,8 @@ mv "$work/first" "$work/prefix"
 prefix=$work/prefix
 for f in bin/aerl bin/bench_envs bin/bench_nn bin/bench_train bin/bench_early_termination \
          share/aerl/presets/td3.yml share/aerl/models/hopper.xml share/aerl/policies/BipedalWalker-v3.ckpt \
-         share/aerl/reference/paper-table1.csv share/aerl/scripts/plot_report.py; do
+         share/aerl/reference/paper-table1.csv share/aerl/scripts/plot_report.py \
+         share/aerl/sweeps/table1-small.yml; do
   [ -e "$prefix/$f" ] || { echo "install_test: $f is not installed" >&2; exit 1; }
 done
 
@@ -31,6 +33,10 @@ cd "$work"
 test -f run/best.ckpt && test -f run/sigma.csv
 grep -q '"env": "HopperBulletEnv-v0"' run/config.json
 "$prefix/bin/aerl" rollout --env LunarLanderContinuous-v3 --policy "$prefix/share/aerl/policies/LunarLanderContinuous-v3.ckpt" | grep -q "mean return"
+# The tour from an empty work directory: a shipped sweep by the path the docs give, a checkpoint
+# rolled out without --env.
+"$prefix/bin/aerl" sweep data/sweeps/table1-small.yml --list | grep -q "to start"
+"$prefix/bin/aerl" rollout --policy run/best.ckpt | grep -q "^HopperBulletEnv-v0: 1 episode of policy"
 "$prefix/bin/bench_nn" --benchmark_filter=BM_ActOne --benchmark_min_time=0.01 >/dev/null 2>&1
 SCRIPT
 if unshare --mount true 2>/dev/null; then

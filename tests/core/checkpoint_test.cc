@@ -105,15 +105,18 @@ TEST_F(CheckpointTest, MissingFile) {
   expect_error("not found");
 }
 
-// Version 1 (no env id), as the shipped policies are written, still loads.
-TEST_F(CheckpointTest, VersionOneFilesStillLoad) {
+// Version 1 (no env id) still loads; the shipped policies are version 2 and record their env.
+TEST_F(CheckpointTest, VersionOneFilesStillLoadAndShippedPoliciesRecordTheirEnv) {
+  const fs::path v1 = fs::path(AERL_FUZZ_CORPUS_DIR) / "checkpoint" / "pendulum_v1.ckpt";
+  ASSERT_EQ(read(v1)[kVersionAt], 1) << v1;
+  EXPECT_EQ(load_checkpoint(v1).env_id, "");
   for (const char* env :
        {"BipedalWalker-v3", "HalfCheetahBulletEnv-v0", "LunarLanderContinuous-v3"}) {
     const fs::path shipped =
         fs::path(AERL_SOURCE_DATA_DIR) / "policies" / (std::string(env) + ".ckpt");
-    ASSERT_EQ(read(shipped)[kVersionAt], 1) << shipped;
+    ASSERT_EQ(read(shipped)[kVersionAt], 2) << shipped;
     const Checkpoint checkpoint = load_checkpoint(shipped);
-    EXPECT_EQ(checkpoint.env_id, "");
+    EXPECT_EQ(checkpoint.env_id, env);
     EXPECT_GT(checkpoint.net.parameter_count(), 0u);
   }
 }

@@ -84,7 +84,8 @@ TEST(ExperimentTest, BadNamesAndValuesAreRefusedByName) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
   };
-  refused({.algo = "sax", .env = "Pendulum-v1"}, "unknown algorithm 'sax'; expected td3, ddpg");
+  refused({.algo = "sax", .env = "Pendulum-v1"},
+          "unknown algorithm 'sax' (did you mean 'sac'?); expected td3, ddpg");
   refused({.algo = "td3", .env = "Nope-v0"}, "unknown environment id 'Nope-v0'");
   refused({.algo = "erl", .env = "Pendulum-v1", .overrides = {"stagnation_k=3"}},
           "unknown key 'stagnation_k'");

@@ -115,3 +115,8 @@ def test_bad_seed_is_refused():
         env.reset(seed=-1)
     with pytest.raises(TypeError, match="seed must be an int"):
         env.reset(seed=1.5)
+
+
+def test_render_says_what_to_use_instead():
+    with pytest.raises(NotImplementedError, match="does not render.*aerl rollout --env Pendulum-v1 --trace FILE"):
+        aerl.make("Pendulum-v1").render()

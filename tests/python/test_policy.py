@@ -1,5 +1,6 @@
-"""aerl.load_policy: a checkpoint acts in Python exactly as in `aerl rollout --policy`, a run
-directory tells its env, and bad input is refused with our messages."""
+"""aerl.load_policy: a checkpoint acts in Python exactly as in `aerl rollout --policy`, the
+checkpoint (or, for version 1, its run directory) tells its env, and bad input is refused with our
+messages."""
 
 import subprocess
 
@@ -49,12 +50,23 @@ def test_named_policies_of_rollout(tmp_path):
     np.testing.assert_array_equal(aerl.load_policy("zero", env="Pendulum-v1")(np.ones(3, np.float32)), [0.0])
 
 
+def test_the_checkpoint_tells_the_env_and_force_takes_another(tmp_path):
+    checkpoint = aerl.data_dir() / "policies" / "LunarLanderContinuous-v3.ckpt"
+    assert aerl.load_policy(checkpoint).env_id == "LunarLanderContinuous-v3"
+    with pytest.raises(ValueError, match="trained on LunarLanderContinuous-v3, not BipedalWalker-v3; pass force=True"):
+        aerl.load_policy(checkpoint, env="BipedalWalker-v3")
+    with pytest.raises(ValueError, match="policy network maps 8 → 2, the environment needs 24 → 4"):
+        aerl.load_policy(checkpoint, env="BipedalWalker-v3", force=True)
+
+
 def test_bad_input_is_refused(tmp_path):
     checkpoint = aerl.data_dir() / "policies" / "LunarLanderContinuous-v3.ckpt"
-    with pytest.raises(ValueError, match="no run directory holds it.*pass env=ID"):
-        aerl.load_policy(checkpoint)
+    with pytest.raises(ValueError, match="policy file '.*missing.ckpt' not found"):
+        aerl.load_policy(tmp_path / "missing.ckpt")
+    with pytest.raises(ValueError, match="load_policy\\('heuristic'\\): pass env=ID"):
+        aerl.load_policy("heuristic")
     with pytest.raises(ValueError, match="policy network maps 8 → 2, the environment needs 3 → 1"):
-        aerl.load_policy(checkpoint, env="Pendulum-v1")
+        aerl.load_policy(checkpoint, env="Pendulum-v1", force=True)
     with pytest.raises(ValueError, match="policy file '.*missing.ckpt' not found"):
         aerl.load_policy(tmp_path / "missing.ckpt", env="Pendulum-v1")
     with pytest.raises(ValueError, match="unknown policy 'clever'"):
