@@ -60,8 +60,11 @@ void add_train_command(CLI::App& app) {
                          ->check(at_least_one());
   auto* set =
       cmd->add_option("--set", e.overrides, "Override a config field: key=value (repeatable)");
-  auto* presets_option = cmd->add_option("--presets", *presets, "Directory of <algo>.yml presets")
-                             ->capture_default_str();
+  auto* presets_option =
+      cmd->add_option("--presets", *presets,
+                      "Directory of <algo>.yml presets, or the name of a set shipped under the "
+                      "default one (zoo: rl-baselines3-zoo's tuned settings)")
+          ->capture_default_str();
   auto* force = cmd->add_flag("--force", r->force,
                               "Delete a run already in the run directory and start anew");
   cmd->add_option(

@@ -39,8 +39,7 @@ struct Configs {
       fields = concat(std::move(fields), algorithm.fields());
     }
     fields = concat(std::move(fields), loop.fields());
-    const std::filesystem::path presets =
-        spec.presets.empty() ? data_path("presets") : spec.presets;
+    const std::filesystem::path presets = presets_dir(spec.presets);
     std::vector<std::string> env_ids;
     for (const EnvEntry& entry : env_entries()) env_ids.push_back(entry.id);
     apply_preset(presets / (spec.algo + ".yml"), spec.env, env_ids, fields);
@@ -147,6 +146,15 @@ const AlgorithmEntry& find_algorithm(const std::string& name) {
 }  // namespace
 
 bool has_population(const std::string& algo) { return find_algorithm(algo).population; }
+
+std::filesystem::path presets_dir(const std::filesystem::path& given) {
+  if (given.empty()) return data_path("presets");
+  if (given.is_relative() && !std::filesystem::exists(given) &&
+      std::filesystem::is_directory(data_path("presets") / given)) {
+    return data_path("presets") / given;
+  }
+  return given;
+}
 
 nlohmann::ordered_json resolve_config(const ExperimentSpec& spec) {
   return find_algorithm(spec.algo).resolve(spec);

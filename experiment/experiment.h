@@ -24,11 +24,17 @@ struct ExperimentSpec {
   long steps = 0;          ///< Step budget (0: TrainingLoopConfig's default, for config-only uses).
   long eval_every = 0;     ///< Evaluation period (0: the preset's).
   std::vector<std::string> overrides;  ///< `key=value` overrides, applied last, in order.
-  std::filesystem::path presets;       ///< Directory of <algo>.yml presets (empty: data/presets).
+  /// Directory of <algo>.yml presets (empty: data/presets; a relative path that does not exist:
+  /// that set under data/presets, e.g. "zoo").
+  std::filesystem::path presets;
 };
 
 /// The names ExperimentSpec::algo accepts, as one line for help and messages.
 inline constexpr const char* kAlgorithms = "td3, ddpg, sac, ppo, aerl-td3, aerl-ddpg or erl";
+
+/// The preset directory `given` names: the shipped presets when empty; a relative path that does
+/// not exist is a set shipped under them (`--presets zoo` is data/presets/zoo); else `given`.
+std::filesystem::path presets_dir(const std::filesystem::path& given);
 
 /// Whether `algo` names an algorithm with a population (AERL, ERL): its runs have generations.
 /// Throws std::invalid_argument for an unknown name.

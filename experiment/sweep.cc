@@ -126,13 +126,13 @@ Sweep read_sweep(const fs::path& given) {
     fail(file, e.what());
   }
   if (!root.IsMap()) fail(file, "must be a map (root, envs, algos, seeds, steps)");
-  static const std::set<std::string> known{"root",  "envs",       "algos", "seeds",
-                                           "steps", "eval_every", "set"};
+  static const std::set<std::string> known{"root",  "envs", "algos",   "seeds",
+                                           "steps", "set",  "presets", "eval_every"};
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     if (!known.contains(key))
-      fail(file,
-           "unknown key '" + key + "' (known: root, envs, algos, seeds, steps, eval_every, set)");
+      fail(file, "unknown key '" + key +
+                     "' (known: root, envs, algos, seeds, steps, eval_every, set, presets)");
   }
   if (!root["root"]) fail(file, "root is missing");
   Sweep sweep{.root = scalar<std::string>(root["root"], file, "root")};
@@ -141,6 +141,8 @@ Sweep read_sweep(const fs::path& given) {
   const std::vector<Entry> algos = entries(root["algos"], file);
   if (!root["steps"]) fail(file, "steps is missing");
   const std::vector<std::string> common = strings(root["set"], file, "set");
+  const std::string presets =
+      root["presets"] ? scalar<std::string>(root["presets"], file, "presets") : "";
   std::set<std::string> labels;
   for (const Entry& e : algos) {
     if (!labels.insert(e.label).second)
@@ -160,7 +162,8 @@ Sweep read_sweep(const fs::path& given) {
                               .seed = seed,
                               .steps = steps,
                               .eval_every = eval_every,
-                              .overrides = common}};
+                              .overrides = common,
+                              .presets = presets}};
         job.spec.overrides.insert(job.spec.overrides.end(), e.overrides.begin(), e.overrides.end());
         job.dir = sweep.root / (e.label + "-" + env + "-s" + std::to_string(seed));
         try {

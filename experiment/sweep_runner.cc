@@ -22,6 +22,7 @@ std::vector<std::string> train_arguments(const SweepJob& job, const JobPlan& pla
               {"--algo", s.algo, "--env", s.env, "--seed", std::to_string(s.seed), "--steps",
                std::to_string(s.steps), "--out", job.dir.string(), "--force"});
   if (s.eval_every > 0) args.insert(args.end(), {"--eval-every", std::to_string(s.eval_every)});
+  if (!s.presets.empty()) args.insert(args.end(), {"--presets", s.presets.string()});
   for (const std::string& kv : s.overrides) args.insert(args.end(), {"--set", kv});
   return args;
 }

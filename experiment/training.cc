@@ -38,8 +38,7 @@ nlohmann::ordered_json compute_metadata() {
 // The presets directory as config.json records it: relative to the data directory when it lies
 // inside it, so that a committed run reads the same presets on any machine; absolute otherwise.
 std::string recorded_presets(const std::filesystem::path& presets) {
-  const std::filesystem::path dir =
-      std::filesystem::weakly_canonical(presets.empty() ? data_path("presets") : presets);
+  const std::filesystem::path dir = std::filesystem::weakly_canonical(presets_dir(presets));
   const std::filesystem::path inside =
       dir.lexically_relative(std::filesystem::weakly_canonical(data_dir()));
   if (!inside.empty() && *inside.begin() != "..") return inside.string();

@@ -53,6 +53,19 @@ TEST(ExperimentTest, SacAndPpoTrainEveryRegisteredEnv) {
   }
 }
 
+// The zoo's preset set, by its name: every env resolves, and the zoo's Pendulum values apply.
+TEST(ExperimentTest, TheZooPresetSetResolvesByName) {
+  for (const EnvEntry& entry : env_entries()) {
+    SCOPED_TRACE(entry.id);
+    EXPECT_NO_THROW(resolve_config({.algo = "td3", .env = entry.id, .presets = "zoo"}));
+  }
+  const auto c = resolve_config({.algo = "td3", .env = "Pendulum-v1", .presets = "zoo"});
+  EXPECT_EQ(c.at("actor_hidden"), nlohmann::json::array({400, 300}));
+  EXPECT_EQ(c.at("learning_starts"), 10000);
+  EXPECT_EQ(c.at("actor_lr"), 0.001);
+  EXPECT_EQ(presets_dir("zoo"), data_path("presets") / "zoo");
+}
+
 TEST(ExperimentTest, EveryEnvThePresetsNameIsRegistered) {
   for (const std::string& algo : kNames) {
     const YAML::Node root = YAML::LoadFile(data_path("presets/" + algo + ".yml").string());
