@@ -10,8 +10,8 @@
 namespace aerl {
 namespace {
 
-// An env step that takes longer than this is worth a thread of its own (Pendulum's takes about a
-// tenth of a microsecond, a Bullet robot's tens of microseconds).
+// An env step that takes longer than this is worth a thread of its own; a classic task's step
+// costs less than starting a parallel region does.
 constexpr double kThreadedStepSeconds = 5e-6;
 
 MlpSpec clipped(MlpSpec spec) {

@@ -39,8 +39,7 @@ def resolved_config(aerl: Path, env_id: str, presets: str) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "run"
         subprocess.run([str(aerl), "train", "--algo", "td3", "--env", env_id, "--presets", presets, "--steps", "1",
-                        "--eval-every", "1", "--set", "eval_episodes=1", "--progress", "none", "--out", str(out)],
-                       check=True, capture_output=True, text=True)
+                        "--progress", "none", "--out", str(out)], check=True, capture_output=True, text=True)
         return json.loads((out / "config.json").read_text())
 
 

@@ -4,7 +4,9 @@ difference of the mean final evaluation over seeds and of the mean of each run's
 evaluations (those past 3/4 of the budget), each with a 95% percentile bootstrap interval
 (10 000 resamples of the seeds of each side, seed 0), and whether the interval excludes 0.
 
-    python3 data/scripts/seed_differences.py results/zoo-td3 > results/zoo-td3/report/differences.md
+    PYTHON data/scripts/seed_differences.py results/zoo-td3 > results/zoo-td3/report/differences.md
+
+with any Python that has NumPy (build/torch-venv/bin/python, made by `./run.sh torch`).
 """
 
 import csv
@@ -42,7 +44,8 @@ def main() -> int:
     runs = read_runs(root)
     rng = np.random.default_rng(0)
     print(f"# Differences between variants: {root}\n")
-    print(f"Made by `python3 data/scripts/seed_differences.py {root}` from the runs there; do not edit.\n")
+    print(f"Made by `data/scripts/seed_differences.py {root}` from the runs there; do not edit. A is "
+          "better where the difference is positive.\n")
     print("| env | A | B | seeds A, B | final: mean A − mean B [95% CI] | excludes 0 | "
           "last quarter: mean A − mean B [95% CI] | excludes 0 |")
     print("|---|---|---|---|---|---|---|---|")
