@@ -108,8 +108,10 @@ std::string to_string(RunState state) {
 RunDir::RunDir(fs::path dir, Mode mode, bool force) : log_(std::move(dir)), lock_(log_.dir()) {
   const fs::path& at = log_.dir();
   if (mode == Mode::resume) {
-    if (!fs::exists(at / kConfigFile))
+    if (!fs::exists(at / kConfigFile)) {
+      lock_.remove_on_release();  // a refused call leaves no lock file behind
       throw std::invalid_argument("'" + at.string() + "' holds no run to resume");
+    }
     return;
   }
   const std::vector<std::string> found = run_files_in(at);
@@ -121,6 +123,7 @@ RunDir::RunDir(fs::path dir, Mode mode, bool force) : log_(std::move(dir)), lock
     if (status) what += " (" + to_string(status->state) + ")";
     // A finished run has nothing to resume: only the advice that works is given.
     const bool finished = status && status->state == RunState::finished;
+    if (finished) lock_.remove_on_release();  // as the run left it: without a lock file
     throw std::invalid_argument(
         "run directory '" + at.string() + "' " + what + "; choose another --out" +
         (finished ? "" : ", resume it with `aerl train --resume " + at.string() + "`,") +

@@ -402,6 +402,9 @@ TEST_F(CliTest, AFinishedRunIsTidyAndItsCheckpointNamesItsEnv) {
           " --set snapshot_every=500 --set actor_lr=1e-3");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "tidy" / ".lock"));
+  // Nor does a refused second run into it.
+  expect_usage_error("train --algo td3 --env Pendulum-v1 --steps 10 --out " + out, "--force");
+  EXPECT_FALSE(fs::exists(dir_ / "tidy" / ".lock"));
   EXPECT_NE(slurp(dir_ / "tidy" / "config.json").find("\"actor_lr\": 0.001,"), std::string::npos);
   EXPECT_NE(r.out.find("\n1 snapshot, "), std::string::npos) << r.out;
   // One evaluation episode: no spread; under a second of work: no rate.
