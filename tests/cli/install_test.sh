@@ -33,9 +33,12 @@ cd "$work"
 test -f run/best.ckpt && test -f run/sigma.csv
 grep -q '"env": "HopperBulletEnv-v0"' run/config.json
 "$prefix/bin/aerl" rollout --env LunarLanderContinuous-v3 --policy "$prefix/share/aerl/policies/LunarLanderContinuous-v3.ckpt" | grep -q "mean return"
-# The tour from an empty work directory: a shipped sweep by the path the docs give, a checkpoint
-# rolled out without --env.
+# The tour from an empty work directory: the envs, one described, a shipped sweep by the path the
+# docs give, a checkpoint rolled out without --env, the run's report.
+"$prefix/bin/aerl" envs --ids | grep -qx "Pendulum-v1"
+"$prefix/bin/aerl" describe --env HopperBulletEnv-v0 | grep -q "HopperBulletEnv-v0"
 "$prefix/bin/aerl" sweep data/sweeps/table1-small.yml --list | grep -q "to start"
+"$prefix/bin/aerl" report run | grep -q "| HopperBulletEnv-v0 | aerl-td3 |"
 "$prefix/bin/aerl" rollout --policy run/best.ckpt | grep -q "^HopperBulletEnv-v0: 1 episode of policy"
 "$prefix/bin/bench_nn" --benchmark_filter=BM_ActOne --benchmark_min_time=0.01 >/dev/null 2>&1
 SCRIPT
