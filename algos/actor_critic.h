@@ -4,6 +4,7 @@
 #include <memory>
 #include <span>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "algos/config_fields.h"
@@ -94,6 +95,10 @@ class ActorCritic {
   [[nodiscard]] bool has_target_actor() const { return has_target_actor_; }
   /// Gradient updates made.
   [[nodiscard]] long updates() const { return updates_; }
+  /// Names of the learner's own progress.csv columns (SAC: its temperature).
+  [[nodiscard]] virtual std::vector<std::string> log_columns() const { return {}; }
+  /// Their current values, in the same order.
+  [[nodiscard]] virtual std::vector<double> log_values() const { return {}; }
   /// The shared configuration (held by the learner's own config).
   [[nodiscard]] virtual const ActorCriticConfig& base_config() const = 0;
   /// Writes everything the learner goes on from: networks, targets, optimisers, its generator,

@@ -52,11 +52,16 @@ long OffPolicyAlgorithm::run_iteration(long /*max_steps: one step is always with
 }
 
 std::vector<std::string> OffPolicyAlgorithm::log_columns() const {
-  return {"updates", "train_return", "unstable_episodes"};
+  std::vector<std::string> columns{"updates", "train_return", "unstable_episodes"};
+  for (std::string& c : learner_->log_columns()) columns.push_back(std::move(c));
+  return columns;
 }
 
 std::vector<double> OffPolicyAlgorithm::log_values() const {
-  return {static_cast<double>(learner_->updates()), last_return_, static_cast<double>(unstable_)};
+  std::vector<double> values{static_cast<double>(learner_->updates()), last_return_,
+                             static_cast<double>(unstable_)};
+  for (double v : learner_->log_values()) values.push_back(v);
+  return values;
 }
 
 void OffPolicyAlgorithm::save(StateWriter& out) const {

@@ -3,6 +3,10 @@
 /// Q critics with targets, a tanh-squashed Gaussian actor trained through the reparameterisation,
 /// and the entropy temperature α learned towards a target entropy.
 
+#include <cmath>
+#include <string>
+#include <vector>
+
 #include "algos/actor_critic.h"
 #include "core/gaussian_head.h"
 
@@ -39,6 +43,9 @@ class Sac final : public ActorCritic {
   /// The network of the mean action: the actor's trunk and μ rows, tanh output.
   [[nodiscard]] const Mlp& policy() const override;
   [[nodiscard]] const ActorCriticConfig& base_config() const override { return config_.base; }
+  /// "alpha": the entropy temperature.
+  [[nodiscard]] std::vector<std::string> log_columns() const override { return {"alpha"}; }
+  [[nodiscard]] std::vector<double> log_values() const override { return {std::exp(log_alpha_)}; }
 
   /// log α, the entropy temperature's logarithm (what its optimiser steps).
   [[nodiscard]] float log_alpha() const { return log_alpha_; }

@@ -64,6 +64,8 @@ TEST(SacTest, TemperatureFallsWhileTheEntropyIsAboveTheTarget) {
   Sac sac(3, 2, c, Rng(3));
   sac.update(random_buffer(3, 2, 4));
   EXPECT_NEAR(sac.log_alpha(), -c.alpha_lr, 1e-6);
+  EXPECT_EQ(sac.log_columns(), std::vector<std::string>{"alpha"});
+  EXPECT_FLOAT_EQ(static_cast<float>(sac.log_values()[0]), std::exp(sac.log_alpha()));
 }
 
 TEST(SacTest, SavedLearnerGoesOnAsTheOriginal) {
