@@ -175,6 +175,9 @@ long PpoAlgorithm::run_iteration(long max_steps) {
     cut_ = true;
     return max_steps;
   }
+  // Algorithm 1 of Schulman et al. (2017): "run policy π_θold in environment for T timesteps" in
+  // each of the N actors, "compute advantage estimates", then "optimize surrogate L wrt θ, with
+  // K epochs and minibatch size M ≤ NT".
   for (int t = 0; t < config_.n_steps; ++t) step_envs(t, n);
   const Eigen::RowVectorXf last_value = learner_.value(ConstMatrixMap(obs_.data(), obs_.rows(), n));
   rollout_.compute_advantages(last_value, episode_start_, config_.gamma, config_.gae_lambda);

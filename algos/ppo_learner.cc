@@ -143,7 +143,8 @@ void PpoLearner::update(const RolloutBuffer& rollout, const std::vector<int>& co
   const ConstMatrixMap obs(obs_.data(), obs_.rows(), b);
   const Matrix mean = actor_.forward(obs);
   const Eigen::RowVectorXf log_prob = gaussian_log_prob(mean, log_std_, action_);
-  // The clipped surrogate −mean(min(A·r, A·clip(r, 1 − ε, 1 + ε))), differentiated with respect to
+  // The clipped surrogate L^CLIP (Schulman et al. 2017, eq. 7) as a loss,
+  // −mean(min(A·r, A·clip(r, 1 − ε, 1 + ε))), differentiated with respect to
   // log π as PyTorch does: through the smaller term, half through each on a tie, and not through
   // the clip where it holds r.
   const float eps = config_.clip_range;

@@ -90,18 +90,21 @@ void Sac::improve(const TransitionBatch& batch) {
   draw(noise_[0], act_dim_, n);
   draw(noise_[1], act_dim_, n);
   const float alpha = std::exp(log_alpha_);  // the value before this update's step of α
+  // Algorithm 1 of Haarnoja et al. (2018b), one gradient step: its lines update the Q functions
+  // (eq. 5), the policy (eq. 10), the temperature (eq. 18) and the targets, here in SB3's order.
   // Soft targets y = r + γ·not_done·(min_i Q'_i(s', ã') − α·log π(ã'|s')), ã' ~ π(·|s').
   head_.sample(actor().forward(ConstMatrixMap(batch.next_obs.data(), obs_dim, n)), noise_[1]);
   bonus_ = -alpha * head_.log_prob();
   const Eigen::RowVectorXf& y = targets(batch, head_.action(), &bonus_);
-  // The critics on ½·Σ_i MSE(Q_i(s, a), y).
+  // Algorithm 1, "update the Q-function parameters": the critics on ½·Σ_i MSE(Q_i(s, a), y).
   critic_steps(batch, y, 0.5f);
-  // ã ~ π(·|s): α's step on −mean(log α·(log π(ã|s) + H̄)), whose gradient is −mean(log π + H̄).
+  // Algorithm 1, "adjust temperature": ã ~ π(·|s); α's step on −mean(log α·(log π(ã|s) + H̄)),
+  // whose gradient is −mean(log π + H̄).
   head_.sample(actor().forward(ConstMatrixMap(batch.obs.data(), obs_dim, n)), noise_[0]);
   float alpha_grad = -(head_.log_prob().array() + target_entropy_).mean();
   alpha_opt_.step({&log_alpha_, 1}, {&alpha_grad, 1});
-  // The actor on mean(α·log π(ã|s) − min_i Q_i(s, ã)): the minimum's gradient reaches the critic
-  // that is smaller for each sample (the first on a tie).
+  // Algorithm 1, "update policy weights": the actor on mean(α·log π(ã|s) − min_i Q_i(s, ã)); the
+  // minimum's gradient reaches the critic that is smaller for each sample (the first on a tie).
   const Matrix& input = critic_input(batch.obs, head_.action(), input_);
   const ConstMatrixMap in(input.data(), input.rows(), n);
   const bool parallel = parallel_critics(n);
@@ -129,6 +132,7 @@ void Sac::improve(const TransitionBatch& batch) {
   std::span<float> grads(actor_grads_.data(), actor().parameter_count());
   actor().backward(ConstMatrixMap(grad_out_.data(), grad_out_.rows(), n), grads);
   actor_optimizer().step(actor().parameters(), grads);
+  // Algorithm 1, "update target network weights".
   soft_update_targets();
 }
 
