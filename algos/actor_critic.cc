@@ -8,17 +8,6 @@
 #include "core/compute.h"
 
 namespace aerl {
-namespace {
-
-MlpSpec spec_of(int in, const std::vector<int>& hidden, int out, Activation a, OutputActivation o,
-                bool norm) {
-  MlpSpec spec{{in}, a, o, norm};
-  spec.sizes.insert(spec.sizes.end(), hidden.begin(), hidden.end());
-  spec.sizes.push_back(out);
-  return spec;
-}
-
-}  // namespace
 
 void ActorCriticConfig::validate() const {
   for (int w : actor_hidden) require_field(w >= 1, "actor_hidden[]", w, "≥ 1");
@@ -61,16 +50,16 @@ ActorCritic::ActorCritic(int obs_dim, int act_dim, const ActorCriticConfig& conf
       act_dim_(act_dim),
       has_target_actor_(output.target),
       rng_(rng),
-      actor_(spec_of(obs_dim, config.actor_hidden, output.rows > 0 ? output.rows : act_dim,
-                     config.actor_activation, output.activation, config.actor_layer_norm)),
+      actor_(MlpSpec::of(obs_dim, config.actor_hidden, output.rows > 0 ? output.rows : act_dim,
+                         config.actor_activation, output.activation, config.actor_layer_norm)),
       target_actor_(output.target ? actor_.spec() : MlpSpec{{1, 1}}),
       actor_opt_(actor_.parameter_count(), AdamConfig{.learning_rate = config.actor_lr}) {
   config.validate();
   actor_.init(rng_, config.final_layer_scale);
   if (has_target_actor_) hard_copy(target_actor_, actor_);
   const MlpSpec critic_spec =
-      spec_of(obs_dim + act_dim, config.critic_hidden, 1, config.critic_activation,
-              OutputActivation::linear, config.critic_layer_norm);
+      MlpSpec::of(obs_dim + act_dim, config.critic_hidden, 1, config.critic_activation,
+                  OutputActivation::linear, config.critic_layer_norm);
   for (int i = 0; i < critic_count; ++i) {
     critics_.emplace_back(critic_spec);
     critics_.back().init(rng_, config.final_layer_scale);

@@ -54,8 +54,17 @@ PpoAlgorithm::PpoAlgorithm(const PpoConfig& config, Env& env,
     envs_.push_back(own_envs_.back().get());
   }
   for (int e = 0; e < config.n_envs; ++e) start_episode(e, raw_obs_);
-  if (config_.normalize_observations) obs_rms_.update(raw_obs_);
+  if (config_.normalize_observations) {
+    normalizer_.clip = config_.clip_observations;
+    update_observation_statistics(raw_obs_.cols());
+  }
   observe();
+}
+
+void PpoAlgorithm::update_observation_statistics(Eigen::Index count) {
+  obs_rms_.update(raw_obs_.leftCols(count).cast<double>());
+  normalizer_.mean = obs_rms_.mean();
+  normalizer_.var = obs_rms_.var();
 }
 
 void PpoAlgorithm::start_episode(int e, Matrix& raw) {
@@ -65,46 +74,39 @@ void PpoAlgorithm::start_episode(int e, Matrix& raw) {
 
 void PpoAlgorithm::observe() {
   if (config_.normalize_observations) {
-    observation_normalizer()->apply(raw_obs_, obs_);
+    normalizer_.apply(raw_obs_, obs_);
   } else {
     obs_ = raw_obs_;
   }
 }
 
 const ObservationNormalizer* PpoAlgorithm::observation_normalizer() const {
-  if (!config_.normalize_observations) return nullptr;
-  normalizer_ = {.mean = obs_rms_.mean(),
-                 .var = obs_rms_.var(),
-                 .clip = config_.clip_observations,
-                 .epsilon = 1e-8};
-  return &normalizer_;
+  return config_.normalize_observations ? &normalizer_ : nullptr;
 }
 
 void PpoAlgorithm::step_envs(int t, int count) {
   const int n = config_.n_envs;
   const auto obs_dim = obs_.rows();
   const ConstMatrixMap obs(obs_.data(), obs_dim, n);
-  const Matrix mean = learner_.mean(obs);
+  mean_ = learner_.mean(obs);
   value_ = learner_.value(obs);
   // a = μ(s) + σ·ε, stored unclipped; the env gets it clipped to its box.
-  action_.resize(mean.rows(), n);
-  const Eigen::ArrayXf std = learner_.log_std().array().exp();
+  action_.resize(mean_.rows(), n);
+  sent_.resize(mean_.rows(), n);
+  const Eigen::VectorXf& log_std = learner_.log_std();
   for (Eigen::Index e = 0; e < n; ++e) {
-    for (Eigen::Index i = 0; i < mean.rows(); ++i)
-      action_(i, e) = mean(i, e) + std[i] * static_cast<float>(rng_.normal());
+    for (Eigen::Index i = 0; i < mean_.rows(); ++i) {
+      action_(i, e) = mean_(i, e) + std::exp(log_std[i]) * static_cast<float>(rng_.normal());
+      sent_(i, e) = std::clamp(action_(i, e), box_.low[i], box_.high[i]);
+    }
   }
-  log_prob_ = gaussian_log_prob(mean, learner_.log_std(), action_);
-  Matrix sent = action_;
-  for (Eigen::Index e = 0; e < n; ++e) {
-    for (Eigen::Index i = 0; i < sent.rows(); ++i)
-      sent(i, e) = std::clamp(sent(i, e), box_.low[i], box_.high[i]);
-  }
+  log_prob_ = gaussian_log_prob(mean_, log_std, action_);
   next_raw_ = raw_obs_;  // the envs that do not step (a cut rollout's last) keep theirs
   const auto start = std::chrono::steady_clock::now();
   const bool parallel = threads() > 1 && count > 1 && threaded_steps_;
 #pragma omp parallel for num_threads(std::min(threads(), count)) if (parallel)
   for (int e = 0; e < count; ++e)
-    results_[e] = envs_[e]->step(column(sent, e), column(next_raw_, e));
+    results_[e] = envs_[e]->step(column(sent_, e), column(next_raw_, e));
   if (!parallel && count > 1) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -115,8 +117,8 @@ void PpoAlgorithm::step_envs(int t, int count) {
   for (int e = 0; e < count; ++e) {
     const StepResult& r = results_[e];
     Episode& episode = episodes_of_[e];
-    episode.actions.insert(episode.actions.end(), sent.col(e).data(),
-                           sent.col(e).data() + sent.rows());
+    episode.actions.insert(episode.actions.end(), sent_.col(e).data(),
+                           sent_.col(e).data() + sent_.rows());
     episode.return_so_far += r.reward;
     ++steps_;
     if (r.terminated || r.truncated) {
@@ -126,7 +128,8 @@ void PpoAlgorithm::step_envs(int t, int count) {
       start_episode(e, next_raw_);
     }
   }
-  if (config_.normalize_observations) obs_rms_.update(Matrix(next_raw_.leftCols(count)));
+  raw_obs_.swap(next_raw_);
+  if (config_.normalize_observations) update_observation_statistics(count);
   for (int e = 0; e < count; ++e) reward_[e] = static_cast<float>(results_[e].reward);
   if (config_.normalize_rewards) {
     // r / √(Var[G] + ε) with G ← γ·G + r the discounted return, clipped (VecNormalize).
@@ -157,7 +160,6 @@ void PpoAlgorithm::step_envs(int t, int count) {
     episode_start_[e] = done ? 1.0f : 0.0f;
     if (done) returns_[e] = 0.0;
   }
-  raw_obs_ = next_raw_;
   observe();
 }
 
@@ -244,6 +246,8 @@ void PpoAlgorithm::load(StateReader& in) {
     throw std::runtime_error("PPO state: " + std::to_string(episode_start_.size()) +
                              " envs, the configuration has " + std::to_string(config_.n_envs));
   obs_rms_.load(in);
+  normalizer_.mean = obs_rms_.mean();
+  normalizer_.var = obs_rms_.var();
   return_rms_.load(in);
   in.get(std::span<double>(returns_.data(), static_cast<std::size_t>(returns_.size())));
   // Each env's episode replayed from its seed and actions: the env is where it was.

@@ -60,6 +60,9 @@ class PpoAlgorithm final : public Algorithm {
   void start_episode(int e, Matrix& raw);
   // obs_ from raw_obs_: normalised by the running statistics, or a copy.
   void observe();
+  // Merges the first `count` columns of raw_obs_ into the observation statistics, and freezes
+  // them into normalizer_.
+  void update_observation_statistics(Eigen::Index count);
   // Step `t` of the rollout: the first `count` envs (all but at a cut rollout's end) step once
   // with draws from the policy.
   void step_envs(int t, int count);
@@ -72,12 +75,12 @@ class PpoAlgorithm final : public Algorithm {
   RolloutBuffer rollout_;
   ReplayBuffer no_replay_;
   Box box_;
-  Matrix raw_obs_, next_raw_, obs_, terminal_, action_;
+  Matrix raw_obs_, next_raw_, obs_, terminal_, mean_, action_, sent_;
   Eigen::RowVectorXf value_, log_prob_;
   std::vector<float> reward_, episode_start_;
   RunningMeanStd obs_rms_, return_rms_;
-  Eigen::RowVectorXd returns_;  // discounted return of each env's episode, for return_rms_
-  mutable ObservationNormalizer normalizer_;
+  Eigen::RowVectorXd returns_;        // discounted return of each env's episode, for return_rms_
+  ObservationNormalizer normalizer_;  // obs_rms_ as the policy sees it
   std::vector<StepResult> results_;
   std::vector<Episode> episodes_of_;
   PpoStats stats_;

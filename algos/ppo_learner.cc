@@ -10,13 +10,6 @@
 namespace aerl {
 namespace {
 
-MlpSpec network(int in, const std::vector<int>& hidden, int out, Activation a) {
-  MlpSpec spec{{in}, a, OutputActivation::linear, false};
-  spec.sizes.insert(spec.sizes.end(), hidden.begin(), hidden.end());
-  spec.sizes.push_back(out);
-  return spec;
-}
-
 bool finite(std::span<const float> values) {
   return std::all_of(values.begin(), values.end(), [](float v) { return std::isfinite(v); });
 }
@@ -78,8 +71,8 @@ ConfigFields PpoConfig::fields() {
 
 PpoLearner::PpoLearner(int obs_dim, int act_dim, const PpoConfig& config, Rng& rng)
     : config_((config.validate(), config)),
-      actor_(network(obs_dim, config.actor_hidden, act_dim, config.activation)),
-      critic_(network(obs_dim, config.critic_hidden, 1, config.activation)),
+      actor_(MlpSpec::of(obs_dim, config.actor_hidden, act_dim, config.activation)),
+      critic_(MlpSpec::of(obs_dim, config.critic_hidden, 1, config.activation)),
       log_std_(Eigen::VectorXf::Constant(act_dim, config.log_std_init)),
       actor_opt_(actor_.parameter_count(),
                  {.learning_rate = config.learning_rate, .epsilon = config.adam_epsilon}),

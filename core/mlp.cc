@@ -101,6 +101,14 @@ OutputActivation parse_output_activation(const std::string& name) {
                               "'; expected linear, tanh or clip");
 }
 
+MlpSpec MlpSpec::of(int in, const std::vector<int>& hidden, int out, Activation hidden_activation,
+                    OutputActivation output_activation, bool layer_norm) {
+  MlpSpec spec{{in}, hidden_activation, output_activation, layer_norm};
+  spec.sizes.insert(spec.sizes.end(), hidden.begin(), hidden.end());
+  spec.sizes.push_back(out);
+  return spec;
+}
+
 void MlpSpec::validate() const {
   if (sizes.size() < 2) {
     throw std::invalid_argument("MlpSpec.sizes needs an input and an output width, got " +

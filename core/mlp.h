@@ -41,6 +41,10 @@ struct MlpSpec {
   [[nodiscard]] std::size_t parameter_count() const;
   /// Whether two specs describe the same parameter layout and function.
   bool operator==(const MlpSpec&) const = default;
+  /// The spec of `in` inputs, the `hidden` widths and `out` outputs.
+  static MlpSpec of(int in, const std::vector<int>& hidden, int out, Activation hidden_activation,
+                    OutputActivation output_activation = OutputActivation::linear,
+                    bool layer_norm = false);
 };
 
 /// Column-major float matrix, one sample per column.

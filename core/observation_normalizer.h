@@ -20,8 +20,6 @@ class RunningMeanStd {
   explicit RunningMeanStd(int size);
   /// Merges a batch (size × n, one vector a column; its variance the population one).
   void update(const Eigen::MatrixXd& batch);
-  /// The same for a float32 batch.
-  void update(const Matrix& batch) { update(Eigen::MatrixXd(batch.cast<double>())); }
   /// The mean.
   [[nodiscard]] const Eigen::VectorXd& mean() const { return mean_; }
   /// The variance.

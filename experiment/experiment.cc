@@ -53,12 +53,11 @@ struct Configs {
   }
 };
 
-// Builds the algorithm of `spec` around a `Learner` configured by `LearnerConfig`, inside the
-// population algorithm `AlgorithmConfig` configures (std::monostate: the learner alone).
-template <class Learner, class LearnerConfig, class AlgorithmConfig>
-Experiment build(const ExperimentSpec& spec) {
-  const EnvEntry& entry = find_env(spec.env);
-  const Configs<LearnerConfig, AlgorithmConfig> configs(spec);
+// An experiment of `spec` with its envs, loop settings and config but no algorithm yet, after
+// the memory its config needs was checked against the machine's.
+template <class LearnerConfig, class AlgorithmConfig>
+Experiment without_algorithm(const ExperimentSpec& spec, const EnvEntry& entry,
+                             const Configs<LearnerConfig, AlgorithmConfig>& configs) {
   Experiment e{.spec = spec,
                .env = entry.make(),
                .eval_env = entry.make(),
@@ -67,6 +66,18 @@ Experiment build(const ExperimentSpec& spec) {
   const int obs = static_cast<int>(e.env->spec().observation_space.size());
   const int act = static_cast<int>(e.env->spec().action_space.size());
   require_memory(estimate_memory(e.config, obs, act), e.config, physical_memory());
+  return e;
+}
+
+// Builds the algorithm of `spec` around a `Learner` configured by `LearnerConfig`, inside the
+// population algorithm `AlgorithmConfig` configures (std::monostate: the learner alone).
+template <class Learner, class LearnerConfig, class AlgorithmConfig>
+Experiment build(const ExperimentSpec& spec) {
+  const EnvEntry& entry = find_env(spec.env);
+  const Configs<LearnerConfig, AlgorithmConfig> configs(spec);
+  Experiment e = without_algorithm(spec, entry, configs);
+  const int obs = static_cast<int>(e.env->spec().observation_space.size());
+  const int act = static_cast<int>(e.env->spec().action_space.size());
   auto learner =
       std::make_unique<Learner>(obs, act, configs.learner, Rng(spec.seed, kLearnerStream));
   const Rng rng(spec.seed, kTrainingStream);
@@ -88,14 +99,7 @@ Experiment build(const ExperimentSpec& spec) {
 Experiment build_ppo(const ExperimentSpec& spec) {
   const EnvEntry& entry = find_env(spec.env);
   const Configs<PpoConfig, std::monostate> configs(spec);
-  Experiment e{.spec = spec,
-               .env = entry.make(),
-               .eval_env = entry.make(),
-               .loop = configs.loop,
-               .config = configs.json};
-  const int obs = static_cast<int>(e.env->spec().observation_space.size());
-  const int act = static_cast<int>(e.env->spec().action_space.size());
-  require_memory(estimate_memory(e.config, obs, act), e.config, physical_memory());
+  Experiment e = without_algorithm(spec, entry, configs);
   e.algorithm = std::make_unique<PpoAlgorithm>(configs.learner, *e.env, entry.make,
                                                Rng(spec.seed, kLearnerStream),
                                                Rng(spec.seed, kTrainingStream));

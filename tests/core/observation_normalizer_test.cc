@@ -20,7 +20,7 @@ TEST(ObservationNormalizerTest, RunningStatisticsEqualTheTwoPassOnes) {
   for (int batch : {4, 1, 7}) {
     Matrix x(3, batch);
     for (float& v : x.reshaped()) v = static_cast<float>(rng.uniform(-5, 5));
-    rms.update(x);
+    rms.update(x.cast<double>());
     Eigen::MatrixXd grown(3, all.cols() + batch);
     grown << all, x.cast<double>();
     all = grown;

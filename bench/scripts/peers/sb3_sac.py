@@ -3,11 +3,9 @@
 `model.train(gradient_steps, batch_size)`: sampling, the temperature's step, soft targets, the twin
 critics' Adam step, the actor's step through both critics and the targets' Polyak update."""
 
-import numpy as np
 from stable_baselines3 import SAC
-from stable_baselines3.common.logger import configure
 
-from sb3_td3 import BATCH, BUFFER, RandomObservationEnv
+from sb3_td3 import BATCH, BUFFER, RandomObservationEnv, fill_with_random_transitions
 
 
 def make_model(seed: int = 0) -> SAC:
@@ -18,14 +16,5 @@ def make_model(seed: int = 0) -> SAC:
     model = SAC("MlpPolicy", RandomObservationEnv(), learning_rate=3e-4, buffer_size=BUFFER, learning_starts=0,
                 batch_size=BATCH, tau=0.005, gamma=0.99, ent_coef="auto", policy_kwargs={"net_arch": [256, 256]},
                 device="cpu", seed=seed)
-    model.set_logger(configure(folder=None, format_strings=[]))
-    rng = np.random.default_rng(seed)
-    rb = model.replay_buffer
-    rb.observations[:] = rng.uniform(-1, 1, rb.observations.shape)
-    rb.actions[:] = rng.uniform(-1, 1, rb.actions.shape)
-    rb.rewards[:] = rng.standard_normal(rb.rewards.shape)
-    rb.next_observations[:] = rng.uniform(-1, 1, rb.next_observations.shape)
-    rb.dones[:] = 0
-    rb.timeouts[:] = 0
-    rb.full, rb.pos = True, 0
+    fill_with_random_transitions(model, seed)
     return model

@@ -45,6 +45,13 @@ def make_model(seed: int = 0) -> TD3:
     model = TD3("MlpPolicy", RandomObservationEnv(), learning_rate=3e-4, buffer_size=BUFFER, learning_starts=0,
                 batch_size=BATCH, tau=0.005, gamma=0.99, policy_delay=2, target_policy_noise=0.2,
                 target_noise_clip=0.5, policy_kwargs={"net_arch": [256, 256]}, device="cpu", seed=seed)
+    fill_with_random_transitions(model, seed)
+    return model
+
+
+def fill_with_random_transitions(model, seed: int) -> None:
+    """Fills an off-policy model's replay buffer with random transitions (observations and actions
+    uniform in [−1, 1], rewards N(0, 1), nothing terminated) and gives it its logger."""
     model.set_logger(configure(folder=None, format_strings=[]))
     rng = np.random.default_rng(seed)
     rb = model.replay_buffer
@@ -55,4 +62,3 @@ def make_model(seed: int = 0) -> TD3:
     rb.dones[:] = 0
     rb.timeouts[:] = 0
     rb.full, rb.pos = True, 0
-    return model
