@@ -88,6 +88,13 @@ const EnvEntry& find_env(std::string_view id) {
                               did_you_mean(id, ids) + "; known ids: " + known_ids());
 }
 
+std::shared_ptr<const EnvSpec> registered_spec(std::string_view id) {
+  for (const auto& entry : kEntries) {
+    if (entry.id == id) return entry.spec();
+  }
+  return nullptr;
+}
+
 std::unique_ptr<Env> make_env(std::string_view id) { return find_env(id).make(); }
 
 std::unique_ptr<Policy> make_heuristic(std::string_view id) {

@@ -30,6 +30,10 @@ std::span<const EnvEntry> env_entries();
 /// The entry of `id`; throws std::invalid_argument naming the known ids when there is none.
 const EnvEntry& find_env(std::string_view id);
 
+/// The spec of `id`, or null when no environment of that id is registered (a run made by an
+/// older build may name one).
+std::shared_ptr<const EnvSpec> registered_spec(std::string_view id);
+
 /// A fresh instance of environment `id`; throws std::invalid_argument for an unknown id.
 std::unique_ptr<Env> make_env(std::string_view id);
 

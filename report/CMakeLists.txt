@@ -14,5 +14,6 @@ add_library(aerl_report
   run_records.cc
   table1.cc
   text_table.cc
+  time_to_score.cc
 )
 target_link_libraries(aerl_report PUBLIC aerl_experiment)

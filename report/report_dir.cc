@@ -16,10 +16,13 @@ ReportFiles write_report(const std::vector<RunRecord>& runs,
                          const std::vector<std::string>& sources, const fs::path& out,
                          const ReportOptions& options) {
   const std::vector<ReportRow> rows = group_runs(runs);
-  const TextTable first =
-      table1(rows, PublishedScores::read(options.reference_dir), options.bootstrap);
+  const PublishedScores published = PublishedScores::read(options.reference_dir);
+  const TextTable first = table1(rows, published, options.bootstrap);
+  const std::map<std::string, ScoreTarget> targets =
+      score_targets(rows, published, options.targets);
+  const TextTable reach = time_to_score(rows, targets);
   const TextTable all = runs_table(rows);
-  const std::vector<ReportFigure> figures = report_figures(rows, options.bootstrap);
+  const std::vector<ReportFigure> figures = report_figures(rows, options.bootstrap, targets);
 
   std::error_code error;
   fs::create_directories(out / "data", error);
@@ -29,8 +32,11 @@ ReportFiles write_report(const std::vector<RunRecord>& runs,
   ReportFiles files{.index = out / "index.html",
                     .markdown = out / "report.md",
                     .figures_json = out / "data" / "figures.json"};
-  files.tables =
-      "## Table 1: final evaluation\n\n" + markdown(first) + "\n## Runs\n\n" + markdown(all);
+  files.tables = "## Table 1: final evaluation\n\n" + markdown(first);
+  if (!reach.rows.empty())
+    files.tables +=
+        "\n## Time to a score\n\n" + markdown(reach) + "\n" + time_to_score_note() + "\n";
+  files.tables += "\n## Runs\n\n" + markdown(all);
   std::string md = "# AERL report\n\n" + std::to_string(runs.size()) + " runs read from";
   for (const std::string& s : sources) md += " `" + s + "`";
   md += ".\n\n" + files.tables;
@@ -55,6 +61,7 @@ ReportFiles write_report(const std::vector<RunRecord>& runs,
   write_file_atomically(files.index, report_html({.sources = sources,
                                                   .run_count = runs.size(),
                                                   .table1 = first,
+                                                  .time_to_score = reach,
                                                   .runs = all,
                                                   .figures = figures,
                                                   .figures_drawn = options.plots,

@@ -116,6 +116,7 @@ struct EnvFigures {
   const BootstrapSettings& settings;
   FileNames& files;
   std::vector<ReportFigure>& out;
+  const ScoreTarget* target = nullptr;  // the time-to-score target, if the env has one
   bool several_budgets = false;
   std::vector<double> steps, walls;
 
@@ -144,17 +145,24 @@ struct EnvFigures {
                 {"series", series}};
   }
 
-  // The learning curves against steps and against wall-clock seconds (the paper's Fig. 2).
+  // The learning curves against steps and against wall-clock seconds (the paper's Fig. 2), with
+  // the target score drawn as a line.
   void add_learning_curves() {
-    const std::string band = kBand;
+    std::string band = kBand;
+    Json by_steps = curves(rows, CurveAxis::steps), by_wall = curves(rows, CurveAxis::wall_s);
+    if (target != nullptr) {
+      const Json line{{"score", target->score}, {"source", target->source}};
+      by_steps["target"] = line;
+      by_wall["target"] = line;
+      band += "; dashed: the time-to-score table's target (" + target->source + ")";
+    }
     out.push_back(
         {files.make("curves-steps-" + env), env, env + ": learning curves",
          "Evaluation return against environment steps (every individual's counted); " + band + ".",
-         curves(rows, CurveAxis::steps)});
+         by_steps});
     out.push_back({files.make("curves-wall-" + env), env,
                    env + ": learning curves against wall-clock",
-                   "Evaluation return against wall-clock seconds; " + band + ".",
-                   curves(rows, CurveAxis::wall_s)});
+                   "Evaluation return against wall-clock seconds; " + band + ".", by_wall});
   }
 
   // Ablations: variants of one AERL algorithm and budget that differ in the ablated keys alone.
@@ -248,7 +256,8 @@ struct EnvFigures {
 }  // namespace
 
 std::vector<ReportFigure> report_figures(const std::vector<ReportRow>& rows,
-                                         const BootstrapSettings& settings) {
+                                         const BootstrapSettings& settings,
+                                         const std::map<std::string, ScoreTarget>& targets) {
   std::vector<std::string> envs;
   std::map<std::string, std::vector<const ReportRow*>> by_env;
   for (const ReportRow& row : rows) {
@@ -267,6 +276,7 @@ std::vector<ReportFigure> report_figures(const std::vector<ReportRow>& rows,
       budgets.insert(row->budget);
     }
     f.several_budgets = budgets.size() > 1;
+    if (const auto t = targets.find(env); t != targets.end()) f.target = &t->second;
     f.steps = step_grid(env_runs);
     f.walls = wall_grid(env_runs);
     f.add_learning_curves();

@@ -16,6 +16,7 @@
 
 #include "report/bootstrap.h"
 #include "report/run_records.h"
+#include "report/time_to_score.h"
 
 namespace aerl {
 
@@ -32,9 +33,11 @@ struct ReportFigure {
 };
 
 /// The figures of `rows`, by environment in the order of the rows: curves vs steps, curves vs
-/// wall-clock, ablations, σ per AERL variant, steps where a population ran.
+/// wall-clock (with the env's entry of `targets` as a line, where it has one), ablations, σ per
+/// AERL variant, steps where a population ran.
 std::vector<ReportFigure> report_figures(const std::vector<ReportRow>& rows,
-                                         const BootstrapSettings& settings = {});
+                                         const BootstrapSettings& settings = {},
+                                         const std::map<std::string, ScoreTarget>& targets = {});
 
 /// The figures as the script reads them: {"figures": [{"file", "title", ...drawing}]}.
 nlohmann::ordered_json figures_json(const std::vector<ReportFigure>& figures);

@@ -1,5 +1,7 @@
 #include "report/report_html.h"
 
+#include "report/time_to_score.h"
+
 namespace aerl {
 namespace {
 
@@ -71,11 +73,16 @@ std::string report_html(const HtmlReport& r) {
       std::to_string(r.bootstrap.resamples) + " resamples from seed " +
       std::to_string(r.bootstrap.seed) +
       ". The paper's AERL column is AERL(DDPG) (its text gives AERL(TD3) on MuJoCo's HalfCheetah "
-      "only: 12426 ± 131). "
-      "Its robot rows were measured with the MuJoCo engine: our robots run on Bullet, so those "
-      "numbers are not "
-      "comparable number for number. The Zoo's scores are single runs of Stable-Baselines3 "
-      "agents.</p>\n";
+      "only: 12426 ± 131). Its robot rows were measured with the MuJoCo engine: beside our Bullet "
+      "robots those numbers are not comparable number for number; beside our MuJoCo tasks they "
+      "are the same engine, on a task version the paper does not state. The Zoo's scores are "
+      "single runs of Stable-Baselines3 agents. The last column sets the mean over seeds of the "
+      "final "
+      "evaluations, unrounded, against the paper's mean ± 2 std.</p>\n";
+  if (!r.time_to_score.rows.empty()) {
+    out += "<h2>Time to a score</h2>\n" + html_table(r.time_to_score);
+    out += "<p class=\"note\">" + html_escape(time_to_score_note()) + "</p>\n";
+  }
   std::string env;
   for (const ReportFigure& f : r.figures) {
     if (f.env != env) {

@@ -33,10 +33,8 @@ std::string final_steps(const ReportRow& row) {
 
 // The engine of a registered env id ("" for an id no longer registered).
 std::string engine_of(const std::string& env_id) {
-  for (const EnvEntry& entry : env_entries()) {
-    if (entry.id == env_id) return entry.spec()->engine;
-  }
-  return "";
+  const auto spec = registered_spec(env_id);
+  return spec ? spec->engine : "";
 }
 
 std::string published_cell(const std::optional<PublishedScore>& s, const std::string& env_id,
@@ -54,6 +52,19 @@ std::string published_cell(const std::optional<PublishedScore>& s, const std::st
   return text;
 }
 
+// Where the row's mean final evaluation falls against the paper's mean ± 2 std, compared
+// unrounded: "within", "below" or "above" the interval, and the mean.
+std::string paper_verdict(const ReportRow& row, const std::optional<PublishedScore>& s,
+                          const std::string& engine) {
+  if (!s) return "–";
+  if (s->mujoco && engine != "mujoco") return "– (another engine)";
+  const double lo = s->mean - 2.0 * s->std, hi = s->mean + 2.0 * s->std;
+  const double m = row.final_eval.mean;
+  const char* where = m < lo ? "below" : m > hi ? "above" : "within";
+  // The mean to four figures, so that a verdict on a value that rounds into the interval shows why.
+  return format("%s [%g, %g]: %.4g", where, lo, hi, m);
+}
+
 }  // namespace
 
 IqmEstimate final_iqm(const ReportRow& row, const BootstrapSettings& settings) {
@@ -67,17 +78,20 @@ TextTable table1(const std::vector<ReportRow>& rows, const PublishedScores& publ
                  const BootstrapSettings& settings) {
   TextTable table{{"env", "algorithm", "budget", "seeds", "final evaluation at",
                    "final, mean ± std", format("final, IQM [%g%% CI]", 100.0 * settings.level),
-                   "paper (Table 1)", "RL Baselines3 Zoo"}};
+                   "paper (Table 1)", "RL Baselines3 Zoo", "mean vs the paper's mean ± 2 std"}};
   for (const ReportRow& row : rows) {
     const IqmEstimate e = final_iqm(row, settings);
+    const std::optional<PublishedScore> paper = published.paper(row.env, row.algo);
+    const std::string engine = engine_of(row.env);
     table.rows.push_back(
         {row.env, row.label, budget_text(row.budget), std::to_string(row.seeds.size()),
          final_steps(row), mean_spread(row.final_eval.mean, row.final_eval.std, row.seeds.size()),
          row.seeds.size() < 2
              ? fixed(e.iqm) + " (one seed: no interval)"
              : fixed(e.iqm) + " [" + fixed(e.interval.lo) + ", " + fixed(e.interval.hi) + "]",
-         published_cell(published.paper(row.env, row.algo), row.env, engine_of(row.env), row.algo),
-         published_cell(published.zoo(row.env, row.algo), row.env, engine_of(row.env), row.algo)});
+         published_cell(paper, row.env, engine, row.algo),
+         published_cell(published.zoo(row.env, row.algo), row.env, engine, row.algo),
+         paper_verdict(row, paper, engine)});
   }
   return table;
 }

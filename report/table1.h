@@ -25,7 +25,8 @@ IqmEstimate final_iqm(const ReportRow& row, const BootstrapSettings& settings = 
 /// each seed's steps flagged "unfinished" or "past the budget"), mean ± std, IQM [CI], the
 /// paper's Table 1 entry (its algorithm, mean ± std, budget or "budget not stated", and for its
 /// robot rows "MuJoCo engine" beside a Bullet robot, "task version not stated" beside a MuJoCo
-/// task) and the Zoo's entry ("–" where there is none).
+/// task), the Zoo's entry ("–" where there is none) and whether the mean lies within the paper's
+/// mean ± 2 std, below or above it ("–" without a paper entry or beside another engine's).
 TextTable table1(const std::vector<ReportRow>& rows, const PublishedScores& published,
                  const BootstrapSettings& settings = {});
 

@@ -74,6 +74,7 @@ aerl_add_test(experiment_test
 aerl_add_test(report_test
   SOURCES report/bootstrap_test.cc report/learning_curves_test.cc report/order_stats_test.cc
           report/published_scores_test.cc report/report_figures_test.cc report/table1_test.cc
+          report/time_to_score_test.cc
   LIBS aerl_report LABELS unit)
 aerl_add_test(learning_test SOURCES algos/learning_test.cc LIBS aerl_report LABELS learning)
 aerl_add_test(sparse_reward_test SOURCES algos/sparse_reward_test.cc LIBS aerl_report LABELS learning slow)

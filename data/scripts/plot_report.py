@@ -7,7 +7,7 @@ with "file" (the PNG to write in OUT_DIR), "title" and "kind":
 
 - "curves": "x_label", "y_label", "series": [{"name", "colour", "x", "mean", "lo", "hi"}] — one
   line per series in palette colour "colour" (one per variant across a report's figures), with the
-  band between lo and hi shaded;
+  band between lo and hi shaded — and optionally "target": {"score", "source"}, a dashed line;
 - "sigma": "x_label", "panels": [{"name", "x", "sigma", "upper", "lower"}] — one panel per run,
   σ, u and l on a log scale (zeros are left out);
 - "steps": "x_label", "shares": [curve series as above, values in [0, 1]], "totals": [{"name",
@@ -35,8 +35,8 @@ except ImportError:
 PNG_METADATA = {"Software": None}
 
 
-def draw_curves(ax, series, x_label, y_label):
-    """Draws mean lines with their shaded bands on `ax`, the legend below it."""
+def draw_curves(ax, series, x_label, y_label, target=None):
+    """Draws mean lines with their shaded bands on `ax`, the target's line, the legend below it."""
     for s in series:
         colour = f"C{s['colour'] % 10}"
         if not s["x"]:
@@ -44,6 +44,9 @@ def draw_curves(ax, series, x_label, y_label):
             continue
         ax.plot(s["x"], s["mean"], color=colour, label=s["name"], linewidth=1.6)
         ax.fill_between(s["x"], s["lo"], s["hi"], color=colour, alpha=0.2, linewidth=0)
+    if target is not None:
+        ax.axhline(target["score"], color="0.35", linestyle="--", linewidth=1,
+                   label=f"target {target['score']:g} ({target['source']})")
     ax.set_xlabel(x_label)
     ax.set_ylabel(y_label)
     ax.grid(True, alpha=0.3)
@@ -98,7 +101,7 @@ def draw(figure, out_dir):
     sizes = {"curves": (8, 6.5), "sigma": (12, 4.5), "steps": (9, 9.5)}
     fig = plt.figure(figsize=sizes.get(kind, (8, 5.5)), layout="constrained")
     if kind == "curves":
-        draw_curves(fig.subplots(), figure["series"], figure["x_label"], figure["y_label"])
+        draw_curves(fig.subplots(), figure["series"], figure["x_label"], figure["y_label"], figure.get("target"))
     elif kind == "sigma":
         draw_sigma(fig, figure["panels"], figure["x_label"])
     elif kind == "steps":

@@ -574,6 +574,32 @@ TEST_F(ReportCliTest, NoPlotsWritesTheTablesAndNoImage) {
   expect_usage_error("report --no-plots " + (dir_ / "runs").string(), "--no-plots needs --out");
 }
 
+// The time to a score: the paper's TD3 target for Pendulum by default, a target given by hand
+// instead, and what --target refuses.
+TEST_F(ReportCliTest, TimeToScoreUsesThePapersTd3OrTheGivenTargetAndRefusesBadOnes) {
+  const fs::path out = dir_ / "timed";
+  const std::string runs = (dir_ / "runs").string();
+  Result r = run("report " + runs + " --out " + out.string() + " --no-plots");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("## Time to a score"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| Pendulum-v1 | -201 (the paper's TD3 -153 − 2 × 24) | td3 | 400 |"),
+            std::string::npos)
+      << r.out;
+  r = run("report " + runs + " --out " + out.string() + " --no-plots --target Pendulum-v1=-1e6");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("| Pendulum-v1 | -1000000 (--target) | td3 | 400 | 2 of 2 | s0 "),
+            std::string::npos)
+      << "every evaluation is above -1e6: " << r.out;
+  EXPECT_NE(slurp(out / "index.html").find("<h2>Time to a score</h2>"), std::string::npos);
+  for (const char* bad :
+       {"Pendulum-v1", "Pendulum-v1=", "=5", "Pendulum-v1=abc", "Pendulum-v1=inf"})
+    expect_usage_error("report " + runs + " --out " + out.string() + " --target " + bad,
+                       "--target wants ENV=SCORE");
+  expect_usage_error("report " + runs + " --out " + out.string() + " --target Hopper-v5=1",
+                     "--target names 'Hopper-v5', which no run of the report ran");
+  expect_usage_error("report " + runs + " --target Pendulum-v1=1", "--target needs --out");
+}
+
 // A second run of one seed is refused with the flag that resolves it; with --skip-duplicates the
 // newer is kept and the older named. A compare's runs (one level down) are included, and a
 // one-seed row shows no spread.

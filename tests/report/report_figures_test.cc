@@ -83,6 +83,22 @@ TEST(ReportFiguresTest, EveryFigureOfTheFixtureAndWhatItDraws) {
   ASSERT_EQ(all["figures"].size(), figures.size());
   EXPECT_EQ(all["figures"][0]["file"], figures[0].file);
   EXPECT_EQ(all["figures"][0]["kind"], "curves");
+  EXPECT_FALSE(steps.contains("target")) << "no target given";
+}
+
+TEST(ReportFiguresTest, LearningCurvesDrawTheEnvsTarget) {
+  const std::vector<RunRecord> runs = fixture();
+  const std::vector<ReportRow> rows = group_runs(runs);
+  const std::vector<ReportFigure> figures =
+      report_figures(rows, {}, {{"Pendulum-v1", {-201.0, "the paper's TD3 -153 − 2 × 24"}}});
+  for (int i : {0, 1}) {
+    EXPECT_DOUBLE_EQ(figures[i].drawing["target"]["score"].get<double>(), -201.0)
+        << figures[i].file;
+    EXPECT_EQ(figures[i].drawing["target"]["source"], "the paper's TD3 -153 − 2 × 24");
+    EXPECT_NE(figures[i].caption.find("dashed: the time-to-score table's target"),
+              std::string::npos);
+  }
+  EXPECT_FALSE(figures[2].drawing.contains("target")) << "an ablation's curves have none";
 }
 
 TEST(ReportFiguresTest, AblationsSetSideBySideOnlyVariantsThatDifferInTheAblatedKeys) {

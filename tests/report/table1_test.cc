@@ -45,10 +45,12 @@ TEST(Table1Test, FinalScoresIqmAndPublishedScores) {
   EXPECT_EQ(td3[6], iqm);
   EXPECT_EQ(td3[7], "TD3 -153 ± 24, budget not stated");
   EXPECT_EQ(td3[8], "TD3 -151.9 ± 90.2 at 20k");
+  EXPECT_EQ(td3[9], "below [-201, -105]: -400") << "-400 against -153 ± 2 × 24";
   const std::vector<std::string>& erl = t.rows[0];
   EXPECT_EQ(erl[4], "s0 20k (unfinished)");
   EXPECT_EQ(erl[7], "ERL -581 ± 178, budget not stated");
   EXPECT_EQ(erl[8], "–");
+  EXPECT_EQ(erl[9], "within [-937, -225]: -400") << "-400 against -581 ± 2 × 178";
 }
 
 TEST(Table1Test, RobotRowsSayTheyAreMujocoResults) {
@@ -57,6 +59,7 @@ TEST(Table1Test, RobotRowsSayTheyAreMujocoResults) {
   const TextTable t = table1(group_runs({r}), PublishedScores::read(data_path("reference")));
   EXPECT_EQ(t.rows[0][7], "AERL(DDPG) 3643 ± 68 at 4M, MuJoCo engine");
   EXPECT_EQ(t.rows[0][8], "–");
+  EXPECT_EQ(t.rows[0][9], "– (another engine)");
 }
 
 TEST(Table1Test, MujocoRowsStandBesideThePapersAndTheZoosWithoutTheEngineCaveat) {
@@ -65,6 +68,7 @@ TEST(Table1Test, MujocoRowsStandBesideThePapersAndTheZoosWithoutTheEngineCaveat)
   const TextTable t = table1(group_runs({r}), PublishedScores::read(data_path("reference")));
   EXPECT_EQ(t.rows[0][7], "TD3 2900 ± 650 at 4M, task version not stated");
   EXPECT_EQ(t.rows[0][8], "TD3 3606.39 ± 4.027 at 1M (Hopper-v3)");
+  EXPECT_EQ(t.rows[0][9], "below [1600, 4200]: 5");
 }
 
 }  // namespace
