@@ -25,7 +25,7 @@
 #                        this architecture's baseline (commit it on its own, saying why)
 #   ./run.sh format      clang-format every C++ file in place; `./run.sh format --check` fails,
 #                        naming them, when one is not formatted (the `format` label runs it)
-#   ./run.sh build       configure and build only
+#   ./run.sh build [TARGET...]  configure and build only (everything, or these targets)
 # `bench` and `peers` wait for the 1-minute load average to fall to AERL_BENCH_MAX_LOAD (default
 # 0.5; at most AERL_BENCH_WAIT seconds, default 300), else refuse; `bench` records the load
 # before and after each step in session.json.
@@ -311,7 +311,7 @@ case "$cmd" in
     python3 "$root/bench/scripts/perf_gate.py" --program "$build_dir/bench/perf_workloads" "$@"
     ;;
   format) format_tree "$@" ;;
-  build) build ;;
+  build) build "$@" ;;
   -h|--help|help) usage ;;
   *) usage >&2; exit 2 ;;
 esac
