@@ -83,7 +83,7 @@ class StateReader {
       fail("holds " + std::to_string(n) + " values where " + std::to_string(values.size()) +
            " are expected");
     }
-    std::memcpy(values.data(), take(values.size_bytes()), values.size_bytes());
+    copy_into(values.data(), values.size_bytes());
   }
   /// A vector of values of any length.
   template <class T>
@@ -92,7 +92,7 @@ class StateReader {
     const auto n = get<std::uint64_t>();
     if (n > remaining() / sizeof(T)) fail("is truncated");
     values.resize(n);
-    std::memcpy(values.data(), take(n * sizeof(T)), n * sizeof(T));
+    copy_into(values.data(), n * sizeof(T));
   }
   /// A string.
   std::string get_string() {
@@ -104,6 +104,11 @@ class StateReader {
   [[nodiscard]] std::size_t remaining() const { return bytes_.size() - position_; }
 
  private:
+  // The next `n` bytes into `to`; an empty run's `to` may be null, which memcpy may not be given.
+  void copy_into(void* to, std::size_t n) {
+    const char* from = take(n);
+    if (n > 0) std::memcpy(to, from, n);
+  }
   const char* take(std::size_t n) {
     if (n > remaining()) fail("is truncated");
     const char* at = bytes_.data() + position_;

@@ -51,7 +51,7 @@ aerl_add_test(core_test
           core/data_dir_test.cc
           core/early_termination_test.cc core/env_test.cc core/mlp_policy_test.cc core/numpy_sum_test.cc core/policy_test.cc
           core/population_test.cc core/replay_buffer_test.cc core/rng_test.cc core/rollout_test.cc
-          core/run_log_test.cc core/spaces_test.cc
+          core/run_log_test.cc core/spaces_test.cc core/state_io_test.cc
   LIBS aerl_core LABELS unit)
 # The test reads the build's default data directory.
 target_compile_definitions(core_test PRIVATE AERL_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
