@@ -32,9 +32,9 @@ std::map<std::string, ScoreTarget> score_targets(const std::vector<ReportRow>& r
 
 /// Where a run first reached a score.
 struct ScoreReach {
-  long steps = 0;             ///< Environment steps at that evaluation (every individual's).
-  double wall_s = 0.0;        ///< Wall-clock seconds at it.
-  long pop_steps_saved = 0;   ///< Population steps early termination had saved by then.
+  long steps = 0;            ///< Environment steps at that evaluation (every individual's).
+  double wall_s = 0.0;       ///< Wall-clock seconds at it.
+  long pop_steps_saved = 0;  ///< Population steps early termination had saved by then.
 };
 
 /// The first evaluation of `run` whose mean return is at least `score`; none if none is.

@@ -40,9 +40,9 @@ TEST(TimeToScoreTest, TargetsComeFromTheOverrideTheThresholdOrThePapersTd3) {
 }
 
 TEST(TimeToScoreTest, FirstReachIsTheFirstEvaluationAtOrAboveTheScore) {
-  RunRecord r = fake_run("aerl-td3", 0, 4000, 1000,
-                         {{1000, 2, -300, 500}, {2000, 4, -200, 900}, {3000, 6, -150, 1200},
-                          {4000, 8, -100, 1500}});
+  RunRecord r = fake_run(
+      "aerl-td3", 0, 4000, 1000,
+      {{1000, 2, -300, 500}, {2000, 4, -200, 900}, {3000, 6, -150, 1200}, {4000, 8, -100, 1500}});
   for (std::size_t i = 0; i < r.accounts.size(); ++i)
     r.accounts[i].pop_steps_saved = 100 * static_cast<long>(i + 1);
   const std::optional<ScoreReach> at = first_reach(r, -200);
