@@ -158,7 +158,8 @@ sanitizer_summary() {
 format_tree() {
   install_missing clang-format-14
   local files
-  mapfile -d '' files < <(git -C "$root" ls-files -z -- '*.cc' '*.h')
+  # Tracked files and new ones git does not ignore, so that a file not added yet is formatted too.
+  mapfile -d '' files < <(git -C "$root" ls-files -z --cached --others --exclude-standard -- '*.cc' '*.h')
   if [ "${1:-}" = --check ]; then
     local bad=()
     for f in "${files[@]}"; do
