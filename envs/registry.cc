@@ -74,14 +74,20 @@ std::string known_ids() {
   return ids;
 }
 
+// The entry of `id`, or null.
+const EnvEntry* entry_of(std::string_view id) {
+  for (const auto& entry : kEntries) {
+    if (entry.id == id) return &entry;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 std::span<const EnvEntry> env_entries() { return kEntries; }
 
 const EnvEntry& find_env(std::string_view id) {
-  for (const auto& entry : kEntries) {
-    if (entry.id == id) return entry;
-  }
+  if (const EnvEntry* entry = entry_of(id)) return *entry;
   std::vector<std::string> ids;
   for (const auto& entry : kEntries) ids.emplace_back(entry.id);
   throw std::invalid_argument("unknown environment id '" + std::string(id) + "'" +
@@ -89,10 +95,8 @@ const EnvEntry& find_env(std::string_view id) {
 }
 
 std::shared_ptr<const EnvSpec> registered_spec(std::string_view id) {
-  for (const auto& entry : kEntries) {
-    if (entry.id == id) return entry.spec();
-  }
-  return nullptr;
+  const EnvEntry* entry = entry_of(id);
+  return entry != nullptr ? entry->spec() : nullptr;
 }
 
 std::unique_ptr<Env> make_env(std::string_view id) { return find_env(id).make(); }

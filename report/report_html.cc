@@ -77,8 +77,7 @@ std::string report_html(const HtmlReport& r) {
       "robots those numbers are not comparable number for number; beside our MuJoCo tasks they "
       "are the same engine, on a task version the paper does not state. The Zoo's scores are "
       "single runs of Stable-Baselines3 agents. The last column sets the mean over seeds of the "
-      "final "
-      "evaluations, unrounded, against the paper's mean ± 2 std.</p>\n";
+      "final evaluations, unrounded, against the paper's mean ± 2 std.</p>\n";
   if (!r.time_to_score.rows.empty()) {
     out += "<h2>Time to a score</h2>\n" + html_table(r.time_to_score);
     out += "<p class=\"note\">" + html_escape(time_to_score_note()) + "</p>\n";

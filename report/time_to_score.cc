@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/stats.h"
 #include "envs/registry.h"
 #include "report/number_text.h"
 
@@ -89,11 +90,8 @@ TextTable time_to_score(const std::vector<ReportRow>& rows,
       return std::isinf(m) ? "not reached" : text(m);
     };
     std::string saved_text = "–";
-    if (row.saved_fraction && !saved.empty()) {
-      double sum = 0.0;
-      for (double s : saved) sum += s;
-      saved_text = budget_text(std::lround(sum / static_cast<double>(saved.size())));
-    }
+    if (row.saved_fraction && !saved.empty())
+      saved_text = budget_text(std::lround(mean_std(saved).mean));
     table.rows.push_back(
         {row.env, score_text(target->second.score) + " (" + target->second.source + ")", row.label,
          budget_text(row.budget),
