@@ -224,6 +224,12 @@ TEST_F(SweepTest, TheShippedSweepFilesHoldTheirGrids) {
   const std::string schedules = log();
   EXPECT_EQ(std::count(schedules.begin(), schedules.end(), '\n'), 2 * 3 * 3)
       << "2 tasks, 3 schedules, 3 seeds";
+  ASSERT_EQ(
+      aerl({"sweep", AERL_SOURCE_DIR "/data/sweeps/table1-classic-lunarlander.yml", "--list"}).code,
+      0)
+      << log();
+  const std::string lunar = log();
+  EXPECT_EQ(std::count(lunar.begin(), lunar.end(), '\n'), 4 * 5) << "4 systems, 5 seeds";
 }
 
 }  // namespace
