@@ -2,7 +2,8 @@
 each env, each pair of variants (our TD3; SB3's TD3 on our env; SB3's TD3 on Gymnasium's), the
 difference of the mean final evaluation over seeds and of the mean of each run's last-quarter
 evaluations (those past 3/4 of the budget), each with a 95% percentile bootstrap interval
-(10 000 resamples of the seeds of each side, seed 0), and whether the interval excludes 0.
+(10 000 resamples of the seeds of each side, every pair from seed 0; none while a side has one
+seed), and whether the interval excludes 0.
 
     PYTHON data/scripts/seed_differences.py results/zoo-td3 > results/zoo-td3/report/differences.md
 
@@ -42,7 +43,6 @@ def interval(a: np.ndarray, b: np.ndarray, rng: np.random.Generator) -> tuple:
 def main() -> int:
     root = Path(sys.argv[1])
     runs = read_runs(root)
-    rng = np.random.default_rng(0)
     print(f"# Differences between variants: {root}\n")
     print(f"Made by `data/scripts/seed_differences.py {root}` from the runs there; do not edit. A is "
           "better where the difference is positive.\n")
@@ -53,10 +53,15 @@ def main() -> int:
         if env_a != env_b:
             continue
         ra, rb = np.array(runs[(env_a, a)]), np.array(runs[(env_b, b)])
+        rng = np.random.default_rng(0)  # each pair's own stream: its interval is the same whatever else is in the root
         cells = []
         for k in (0, 1):
+            difference = f"{ra[:, k].mean() - rb[:, k].mean():.1f}"
+            if min(len(ra), len(rb)) < 2:  # one seed has no spread to resample: no interval
+                cells += [f"{difference} [needs 2 seeds a side]", "—"]
+                continue
             lo, hi = interval(ra[:, k], rb[:, k], rng)
-            cells += [f"{ra[:, k].mean() - rb[:, k].mean():.1f} [{lo:.1f}, {hi:.1f}]", "yes" if lo > 0 or hi < 0 else "no"]
+            cells += [f"{difference} [{lo:.1f}, {hi:.1f}]", "yes" if lo > 0 or hi < 0 else "no"]
         print(f"| {env_a} | {a} | {b} | {len(ra)}, {len(rb)} | " + " | ".join(cells) + " |")
     return 0
 
