@@ -301,11 +301,15 @@ case "$cmd" in
     ;;
   results)
     build aerl
-    for dir in "$root"/results/*/; do
+    committed=$(mktemp -d)
+    "$root/data/scripts/committed_runs.sh" "$root" "$committed"
+    for dir in "$committed"/results/*/; do
       name=results/$(basename "$dir")
       echo "== $name/report"
-      (cd "$root" && "$build_dir/cli/aerl" report "$name" --out "$name/report" >/dev/null)
+      (cd "$committed" && AERL_DATA_DIR=$root/data "$build_dir/cli/aerl" report "$name" --out "$name/report" >/dev/null)
+      rm -rf "${root:?}/$name/report" && cp -a "$committed/$name/report" "$root/$name/report"
     done
+    rm -rf "$committed"
     ;;
   perf)
     build perf_workloads

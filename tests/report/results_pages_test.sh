@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # Every committed results page is what `aerl report` makes of its committed runs: for each
-# results/<name>/report/, the report of results/<name> is made again and its report.md and
+# results/<name>/report/, the report of results/<name>'s committed runs is made again (a run
+# still going in the checkout is left out: data/scripts/committed_runs.sh) and its report.md and
 # data/figures.json (what the figures are drawn from) compared with the committed ones.
 # Usage: results_pages_test.sh SOURCE_DIR AERL_BINARY
 set -euo pipefail
-src=$1 aerl=$2
+src=$(realpath "$1") aerl=$(realpath "$2")
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-cd "$src"
+"$src/data/scripts/committed_runs.sh" "$src" "$tmp/tree"
+cd "$tmp/tree"
+export AERL_DATA_DIR=$src/data
 pages=0 stale=()
 for page in results/*/report/report.md; do
   [ -e "$page" ] || continue
@@ -18,8 +21,8 @@ for page in results/*/report/report.md; do
     continue
   }
   for file in report.md data/figures.json; do
-    if ! cmp -s "$tmp/$pages/$file" "$name/report/$file"; then
-      diff -u "$name/report/$file" "$tmp/$pages/$file" | head -20 >&2 || true
+    if ! cmp -s "$tmp/$pages/$file" "$src/$name/report/$file"; then
+      diff -u "$src/$name/report/$file" "$tmp/$pages/$file" | head -20 >&2 || true
       stale+=("$name/report/$file")
     fi
   done
