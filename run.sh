@@ -306,8 +306,7 @@ case "$cmd" in
     for dir in "$committed"/results/*/; do
       name=results/$(basename "$dir")
       echo "== $name/report"
-      (cd "$committed" && AERL_DATA_DIR=$root/data "$build_dir/cli/aerl" report "$name" --out "$name/report" >/dev/null)
-      rm -rf "${root:?}/$name/report" && cp -a "$committed/$name/report" "$root/$name/report"
+      (cd "$committed" && AERL_DATA_DIR=$root/data "$build_dir/cli/aerl" report "$name" --out "$root/$name/report" >/dev/null)
     done
     rm -rf "$committed"
     ;;

@@ -7,7 +7,7 @@ set -euo pipefail
 src=$1 dest=$2
 mkdir -p "$dest"
 if git -C "$src" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
-  (cd "$src" && git ls-files -z results | xargs -0 cp --parents -t "$dest")
+  (cd "$src" && git ls-files -z results | xargs -0 -r cp --parents -t "$dest")
 else
   cp -a "$src/results" "$dest/"
 fi

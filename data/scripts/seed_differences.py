@@ -53,7 +53,7 @@ def main() -> int:
         if env_a != env_b:
             continue
         ra, rb = np.array(runs[(env_a, a)]), np.array(runs[(env_b, b)])
-        rng = np.random.default_rng(0)  # each pair's own stream: its interval is the same whatever else is in the root
+        rng = np.random.default_rng(0)  # each pair's own stream, whatever other pairs the root holds
         cells = []
         for k in (0, 1):
             difference = f"{ra[:, k].mean() - rb[:, k].mean():.1f}"
