@@ -75,6 +75,13 @@ std::vector<pid_t> children_of(pid_t pid) {
   return found;
 }
 
+// Waits until every process this one is the parent of has ended.
+void reap_all() {
+  while (!children_of(::getpid()).empty()) {
+    ::waitpid(-1, nullptr, 0);
+  }
+}
+
 bool all_finished(const fs::path& root) {
   for (const char* run : kChaosRuns) {
     if (slurp(root / run / "state.json").find("finished") == std::string::npos) return false;
@@ -132,16 +139,16 @@ TEST_F(ChaosTest, ASweepKilledAtRandomEndsAsAnUninterruptedOne) {
     while (::waitpid(-1, nullptr, WNOHANG) > 0) {
     }
     if (kills < least && all_finished(chaos)) {
-      // Not yet enough kills: the runs of a finished sweep are started anew, with --force.
+      // Not yet enough kills: the runs of a finished sweep are started anew. An orphan may have
+      // written "finished" and still be removing its lock, so every process ends first.
       std::ofstream(dir_ / "chaos.log", std::ios::app)
           << "all finished after " << kills << " kills; again\n";
+      reap_all();
       fs::remove_all(chaos);
       ++rounds;
     }
   }
-  while (!children_of(::getpid()).empty()) {
-    ::waitpid(-1, nullptr, 0);
-  }
+  reap_all();
   std::printf(
       "%ld kills survived (%ld of the sweep's parent, %ld of runs), %ld sweep starts, %ld "
       "round(s) of the sweep\n",
