@@ -2,8 +2,8 @@
 each env, each pair of variants (our TD3; SB3's TD3 on our env; SB3's TD3 on Gymnasium's), the
 difference of the mean final evaluation over seeds and of the mean of each run's last-quarter
 evaluations (those past 3/4 of the budget), each with a 95% percentile bootstrap interval
-(10 000 resamples of the seeds of each side, every pair from seed 0; none while a side has one
-seed), and whether the interval excludes 0.
+(10 000 resamples of the seeds of each side, every pair from seed 0; none while a side has fewer
+than 3 seeds), and whether the interval excludes 0.
 
     PYTHON data/scripts/seed_differences.py results/zoo-td3 > results/zoo-td3/report/differences.md
 
@@ -19,6 +19,9 @@ from pathlib import Path
 import numpy as np
 
 RESAMPLES, LEVEL = 10_000, 0.95
+# Two seeds resample to only three means a side, so the "95%" interval is little more than the
+# seeds' own range; 3 is also the reproduction's least number of seeds a side.
+MIN_SEEDS = 3
 
 
 def read_runs(root: Path) -> dict:
@@ -57,8 +60,8 @@ def main() -> int:
         cells = []
         for k in (0, 1):
             difference = f"{ra[:, k].mean() - rb[:, k].mean():.1f}"
-            if min(len(ra), len(rb)) < 2:  # one seed has no spread to resample: no interval
-                cells += [f"{difference} [needs 2 seeds a side]", "—"]
+            if min(len(ra), len(rb)) < MIN_SEEDS:
+                cells += [f"{difference} [needs {MIN_SEEDS} seeds a side]", "—"]
                 continue
             lo, hi = interval(ra[:, k], rb[:, k], rng)
             cells += [f"{difference} [{lo:.1f}, {hi:.1f}]", "yes" if lo > 0 or hi < 0 else "no"]
