@@ -2,9 +2,9 @@
 runs not yet finished under the sweep's root, their steps left (a run with a progress.csv resumes
 from its last row) and one core's time for them at the wall-clock per step of committed runs of
 the same algorithm, env, overrides and preset set (the median of their last rows' wall_s ÷ steps,
-over every run under the results directory, finished or not). Machines differ by up to 3x on
-the same run, so each row names the BLAS kernels (config.json's compute.kernels) of the runs it
-used, and --kernels prices from one kind only (e.g. the kind this machine's runs report).
+over every run under the results directory, finished or not). Machines differ widely in speed,
+so each row names the BLAS kernels (config.json's compute.kernels) of the runs it used, and
+--kernels prices from one kind only (e.g. the kind this machine's runs report).
 
     python3 data/scripts/sweep_cost.py data/sweeps/table1-classic-long.yml [--kernels Haswell]
 
