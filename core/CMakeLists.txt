@@ -8,6 +8,7 @@ add_library(aerl_core
   compute.cc
   data_dir.cc
   early_termination.cc
+  episode_seed.cc
   evaluation_order.cc
   gaussian_head.cc
   genetic_memory.cc

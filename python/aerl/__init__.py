@@ -22,11 +22,13 @@ os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 import gymnasium  # noqa: E402
 
 from . import _aerl  # noqa: E402
+from ._seeds import check_seed  # noqa: E402
 from .env import AerlEnv  # noqa: E402
 from .policy import Policy, load_policy  # noqa: E402
 from .vector_env import AerlVectorEnv  # noqa: E402
 
-__all__ = ["AerlEnv", "AerlVectorEnv", "Policy", "data_dir", "env_ids", "load_policy", "make", "make_vec"]
+__all__ = ["AerlEnv", "AerlVectorEnv", "Policy", "data_dir", "env_ids", "load_policy", "make", "make_vec",
+           "next_episode_seed"]
 
 # An installed package ships its models, presets and policies in aerl/data/ and reads them there
 # ($AERL_DATA_DIR still wins); imported from a build tree it has none and reads the source tree's.
@@ -43,6 +45,11 @@ def data_dir() -> Path:
 def env_ids() -> list:
     """Every environment id, in the order `aerl envs` lists them."""
     return [spec["id"] for spec in _aerl.env_specs()]
+
+
+def next_episode_seed(seed: int) -> int:
+    """The seed of the episode a reset without a seed starts after the episode seeded `seed`."""
+    return _aerl.next_episode_seed(check_seed(seed))
 
 
 def make(env_id: str) -> AerlEnv:

@@ -1,6 +1,9 @@
-"""The seed of each episode: the one reset was given, else the previous episode's + 1."""
+"""The seed of each episode: the one reset was given, else the one that follows the previous
+episode's (`next_episode_seed`)."""
 
 import numpy as np
+
+from . import _aerl
 
 
 def check_seed(seed) -> int:
@@ -13,11 +16,12 @@ def check_seed(seed) -> int:
 
 
 def next_seed(seed, previous, rng: np.random.Generator) -> int:
-    """The seed of the episode a reset with `seed` (an int or None) starts, as
-    `aerl rollout --seed N --episodes K` runs them: `seed` when given, else the `previous`
-    episode's + 1, else (no episode yet) a seed drawn from `rng`."""
+    """The seed of the episode a reset with `seed` (an int or None) starts: `seed` when given,
+    else the one that follows the `previous` episode's (unrelated for nearby seeds, so that envs
+    seeded s and s + 1 do not replay each other's episodes, as they would under a +1 rule), else
+    (no episode yet) a seed drawn from `rng`."""
     if seed is not None:
         return check_seed(seed)
     if previous is None:
         return int(rng.integers(0, 2**63))
-    return (previous + 1) % 2**64
+    return _aerl.next_episode_seed(previous)

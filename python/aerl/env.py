@@ -15,8 +15,9 @@ class AerlEnv(gymnasium.Env):
     the env's own Box units. The time limit is the env's own (`spec.max_episode_steps`): a step at
     the limit returns `truncated=True`, with `info["truncation"]` naming the cause ("time_limit",
     "non_finite" for a simulation that blew up, or "unstable" for a step MuJoCo warned about). `reset(seed=s)` starts the episode
-    `aerl rollout --seed s` runs; a reset without a seed starts the next seed (s + 1, s + 2, …, as
-    `aerl rollout --episodes` does), the very first one a seed drawn from OS entropy.
+    `aerl rollout --seed s` runs; a reset without a seed starts the episode of
+    `aerl.next_episode_seed(previous seed)` (unrelated to the episodes after nearby seeds, as
+    Gymnasium's own resets continue a stream), the very first one a seed drawn from OS entropy.
     """
 
     metadata = {"render_modes": []}

@@ -17,8 +17,9 @@ class AerlVectorEnv(VectorEnv):
     Autoreset is Gymnasium's default NEXT_STEP mode: the step after a sub-env's episode ended
     ignores its action and returns its reset observation, reward 0 and no end. Seeds are those
     Gymnasium's vector envs assign: `reset(seed=s)` seeds sub-env i with s + i, a list seeds each;
-    a sub-env reset without a seed (by `reset()` or autoreset) takes its previous seed + 1, as
-    `aerl.make(id)` does, so sub-env i follows exactly `aerl.make(id)` reset with seed s + i.
+    a sub-env reset without a seed (by `reset()` or autoreset) takes `aerl.next_episode_seed` of
+    its previous seed, as `aerl.make(id)` does, so sub-env i follows exactly `aerl.make(id)` reset
+    with seed s + i, and no two sub-envs replay each other's episodes.
     """
 
     metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": []}

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/episode_seed.h"
 #include "envs/registry.h"
 #include "python/src/arrays.h"
 #include "python/src/bindings.h"
@@ -74,6 +75,9 @@ void bind_env(py::module_& m) {
            "Applies `action` (converted to float32); returns (observation, reward, terminated, "
            "truncated, truncation cause or ''). ValueError for a wrong shape or a NaN or infinite "
            "element, RuntimeError when no episode is running.");
+  m.def("next_episode_seed", &next_episode_seed, py::arg("seed"),
+        "The seed of the episode after one seeded `seed` where none is given (unrelated for "
+        "nearby seeds, so that envs seeded s and s + 1 do not replay each other's episodes).");
 }
 
 }  // namespace aerl::python

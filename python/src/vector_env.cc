@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/episode_seed.h"
 #include "envs/registry.h"
 
 namespace aerl::python {
@@ -50,7 +51,8 @@ void VectorEnv::reset(std::span<const std::uint64_t> seeds, std::span<float> obs
 void VectorEnv::step_one(std::size_t i, std::span<const float> action, std::span<float> observation,
                          double& reward, bool& terminated, bool& truncated) {
   if (ended_[i] != 0) {
-    envs_[i]->reset(++seeds_[i], observation);
+    seeds_[i] = next_episode_seed(seeds_[i]);
+    envs_[i]->reset(seeds_[i], observation);
     ended_[i] = 0;
     reward = 0.0;
     terminated = truncated = false;

@@ -17,7 +17,8 @@ namespace aerl::python {
 /// Each sub-env is only ever touched by the thread that steps it in a call, and nothing is shared
 /// between sub-envs, so results do not depend on the number of threads. Autoreset follows
 /// Gymnasium's NEXT_STEP mode: the step after a sub-env's episode ended ignores its action,
-/// resets it from its previous seed + 1 and reports the reset observation, reward 0 and no end.
+/// resets it from next_episode_seed() of its previous seed and reports the reset observation,
+/// reward 0 and no end.
 class VectorEnv {
  public:
   /// `num_envs` fresh instances of `id`, stepped by up to `num_threads` threads. Throws

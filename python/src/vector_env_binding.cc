@@ -90,9 +90,9 @@ void bind_vector_env(py::module_& m) {
            "Resets sub-env i from seeds[i]; returns the observations, shape (num_envs, obs_size).")
       .def("step", &step, py::arg("actions"),
            "Steps every sub-env with its row of `actions` (num_envs, act_size); returns "
-           "(observations, "
-           "rewards, terminated, truncated). A sub-env whose episode ended at the previous step is "
-           "reset from its seed + 1 instead (its action ignored, reward 0, no end).");
+           "(observations, rewards, terminated, truncated). A sub-env whose episode ended at the "
+           "previous step is reset from next_episode_seed(its seed) instead (its action ignored, "
+           "reward 0, no end).");
 }
 
 }  // namespace aerl::python

@@ -50,12 +50,27 @@ def test_pendulum_box_is_in_its_own_units():
     np.testing.assert_array_equal(env.action_space.high, [2.0])
 
 
-def test_reset_without_seed_continues_with_the_next_seed():
+def test_reset_without_seed_continues_with_the_next_episode_seed():
     env = aerl.make("Pendulum-v1")
     env.reset(seed=41)
     second, _ = env.reset()
-    assert env.episode_seed == 42
-    np.testing.assert_array_equal(second, aerl.make("Pendulum-v1").reset(seed=42)[0])
+    assert env.episode_seed == aerl.next_episode_seed(41) != 42
+    np.testing.assert_array_equal(second, aerl.make("Pendulum-v1").reset(seed=env.episode_seed)[0])
+
+
+def test_envs_seeded_one_apart_share_no_episode():
+    # Under a +1 rule the env seeded 42 would replay the other's episodes one behind.
+    seeds = []
+    for first in (41, 42):
+        env = aerl.make("Pendulum-v1")
+        env.reset(seed=first)
+        played = {env.episode_seed}
+        for _ in range(100):
+            env.reset()
+            played.add(env.episode_seed)
+        seeds.append(played)
+    assert len(seeds[0]) == len(seeds[1]) == 101
+    assert not seeds[0] & seeds[1]
 
 
 def test_first_reset_without_seed_draws_one():

@@ -1,6 +1,6 @@
 """For a seed, the Python env fed a trace's actions gives exactly the trajectory of
-`aerl rollout --trace`: every observation, reward and end flag, over two episodes (the second
-reset without a seed, as rollout's seed + 1)."""
+`aerl rollout --trace`: every observation, reward and end flag, over two episodes (rollout's
+seeds s and s + 1)."""
 
 import numpy as np
 import pytest
@@ -16,8 +16,7 @@ def test_python_env_replays_the_rollout_trace_exactly(tmp_path, env_id):
     env = aerl.make(env_id)
     for episode in (0, 1):
         rows = np.flatnonzero(trace["episode"] == episode)
-        obs, _ = env.reset(seed=seed) if episode == 0 else env.reset()
-        assert env.episode_seed == seed + episode
+        obs, _ = env.reset(seed=seed + episode)
         for k, row in enumerate(rows):
             np.testing.assert_array_equal(obs, trace["obs"][row], err_msg=f"episode {episode} step {k}")
             obs, reward, terminated, truncated, _ = env.step(trace["action"][row])

@@ -10,7 +10,7 @@ import aerl
 
 def singles_reference(env_id, seed, actions):
     """What N aerl.make envs give for `actions` (steps × N × act), with NEXT_STEP autoreset done by
-    hand: the step after an episode's end resets (seed + 1), reward 0, no end."""
+    hand: the step after an episode's end resets (reset() without a seed), reward 0, no end."""
     n = actions.shape[1]
     envs = [aerl.make(env_id) for _ in range(n)]
     obs = [env.reset(seed=seed + i)[0] for i, env in enumerate(envs)]
@@ -77,8 +77,22 @@ def test_reset_without_seed_continues_each_sub_env():
     envs = aerl.make_vec("Pendulum-v1", 2)
     envs.reset(seed=20)
     obs, _ = envs.reset()
-    assert envs.episode_seeds == [21, 22]
-    np.testing.assert_array_equal(obs[1], aerl.make("Pendulum-v1").reset(seed=22)[0])
+    assert envs.episode_seeds == [aerl.next_episode_seed(20), aerl.next_episode_seed(21)]
+    np.testing.assert_array_equal(obs[1], aerl.make("Pendulum-v1").reset(seed=envs.episode_seeds[1])[0])
+
+
+def test_sub_envs_share_no_episode():
+    # Seeded 5, 6, 7: under a +1 autoreset each would replay its neighbour's episodes one behind.
+    envs = aerl.make_vec("Pendulum-v1", 3)
+    envs.reset(seed=5)
+    played = [{s} for s in envs.episode_seeds]
+    actions = np.zeros((3, 1), dtype=np.float32)
+    for _ in range(10 * 201):  # ten 200-step episodes each, and the autoreset steps
+        envs.step(actions)
+        for i, s in enumerate(envs.episode_seeds):
+            played[i].add(s)
+    assert all(len(p) == 11 for p in played)
+    assert not (played[0] & played[1]) and not (played[1] & played[2]) and not (played[0] & played[2])
 
 
 def test_bad_actions_name_the_sub_env_and_move_nothing():
