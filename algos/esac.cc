@@ -261,8 +261,10 @@ long EsacAlgorithm::run_iteration(long max_steps) {
   long steps = 0;
   if (!evaluate_members(max_steps, steps)) return steps;
 
-  // SAC's episodes (main.py: every fifth generation's clock, when a draw is below ε).
+  // SAC's episodes (main.py: every fifth generation's clock, when a draw is below ε), at random
+  // while the clock is below SAC's random_steps (main.py: `args.start_steps > total_numsteps`).
   if (generation % config_.sac_every == 0 && rng_.uniform() < esac::epsilon(config_, clock)) {
+    sac_.set_random_actions(clock < static_cast<double>(sac_.learner().base_config().random_steps));
     for (int e = 0; e < config_.sac_episodes; ++e) {
       do {
         if (steps == max_steps) return steps;

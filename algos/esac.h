@@ -70,7 +70,8 @@ double epsilon(const EsacConfig& config, double clock);
 /// and grad_models of the SAC actor's mean network; each is evaluated perturbed by +σ·ε and by
 /// −σ·ε (one episode each, actions clip(μ(s)), no experience stored). Every sac_every
 /// generations, with probability ε(clock), SAC plays sac_episodes episodes with its own replay
-/// buffer and one update per step. Then θ takes an Adam step along the ES gradient of the
+/// buffer and one update per step, its actions uniformly random while the clock is below its
+/// random_steps. Then θ takes an Adam step along the ES gradient of the
 /// centred ranks of all 2n returns, and every amt_interval clock steps σ is tuned. The evaluated
 /// actor is the generation's best perturbed member. Every episode's steps count (Section 4.2).
 class EsacAlgorithm final : public Algorithm {

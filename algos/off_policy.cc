@@ -25,7 +25,7 @@ long OffPolicyAlgorithm::run_iteration(long /*max_steps: one step is always with
     episode_return_ = 0.0;
     running_ = true;
   }
-  if (steps_ < learner_->base_config().random_steps) {
+  if (random_actions_.value_or(steps_ < learner_->base_config().random_steps)) {
     for (float& a : action_) a = static_cast<float>(rng_.uniform(-1.0, 1.0));
   } else {
     learner_->explore(obs_, action_);

@@ -2,6 +2,7 @@
 /// @file Training one DDPG, TD3 or SAC learner step by step in an environment.
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "algos/actor_critic.h"
@@ -34,6 +35,11 @@ class OffPolicyAlgorithm final : public Algorithm {
   [[nodiscard]] ActorCritic& learner() { return *learner_; }
   /// The replay buffer.
   [[nodiscard]] const ReplayBuffer& buffer() const { return buffer_; }
+  /// Puts the uniformly random actions under a caller's clock: while set, every step acts at
+  /// random if `random` holds and by the learner's exploration if not; unset (the default), the
+  /// first `random_steps` steps of this loop act at random. Not saved: its caller sets it from its
+  /// own saved state before each use (ESAC, from its generation clock).
+  void set_random_actions(std::optional<bool> random) { random_actions_ = random; }
 
  private:
   long run_iteration(long max_steps) override;
@@ -43,6 +49,7 @@ class OffPolicyAlgorithm final : public Algorithm {
   Rng rng_;
   ReplayBuffer buffer_;
   std::vector<float> obs_, next_obs_, action_, env_action_;
+  std::optional<bool> random_actions_;
   bool running_ = false;
   long steps_ = 0, episodes_ = 0, unstable_ = 0;
   double episode_return_ = 0.0, last_return_ = 0.0;

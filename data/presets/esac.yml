@@ -4,7 +4,7 @@
 # 0.005; SAC plays 5 episodes every fifth generation while a draw is below
 # epsilon = 0.1 + 0.9 exp(-clock/1.2e6). SAC as parser.py sets it: 256-256, Adam 3e-4, batch 256,
 # gamma 0.99, tau 0.005, alpha fixed at 0.2 (automatic tuning off), updates once its buffer holds
-# more than a batch, 10000 uniform-random steps (start_steps, counted here in SAC's own steps).
+# more than a batch, uniform-random actions while the clock is below 10000 (start_steps).
 # Per env, the README's commands: Hopper and Walker2d 10 SAC episodes, Ant 10 and ES Adam 0.001,
 # Swimmer 1 SAC episode and 1 gradient model.
 defaults:

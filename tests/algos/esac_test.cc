@@ -56,11 +56,11 @@ TEST(EsacTest, EpsilonDecaysFromStartToFinal) {
   EXPECT_NEAR(esac::epsilon(c, 1e9), 0.1, 1e-12);
 }
 
-std::unique_ptr<Sac> small_sac(const Env& env, std::uint64_t seed) {
+std::unique_ptr<Sac> small_sac(const Env& env, std::uint64_t seed, long random_steps = 100) {
   SacConfig s;
   s.base.actor_hidden = s.base.critic_hidden = {16, 16};
   s.base.batch_size = 32;
-  s.base.random_steps = 100;
+  s.base.random_steps = random_steps;
   s.base.learning_starts = 33;
   return std::make_unique<Sac>(static_cast<int>(env.spec().observation_space.size()),
                                static_cast<int>(env.spec().action_space.size()), s, Rng(seed));
@@ -98,6 +98,26 @@ TEST(EsacLoopTest, CountsEveryMembersStepsAndLetsSacPlayEveryFifthGeneration) {
   EXPECT_EQ(esac.step_account().generations, 5);
   EXPECT_EQ(esac.episodes(), 5 * 20 + 2);
   EXPECT_EQ(esac.take_generations().size(), 5u);
+}
+
+TEST(EsacLoopTest, SacActsAtRandomWhileTheClockIsBelowRandomSteps) {
+  // Generation 5 of Pendulum's 200-step episodes has the clock 1000. There SAC acts by its policy
+  // with random_steps 0 and 1000 alike, and at random with 1001 (main.py: at random while
+  // start_steps > clock), whatever its own step count (0 when its round starts).
+  auto sac_actor_after_generation_5 = [](long random_steps) {
+    const EnvEntry& pendulum = find_env("Pendulum-v1");
+    auto env = pendulum.make();
+    EsacConfig c;
+    c.sac_episodes = 2;
+    EsacAlgorithm esac(small_sac(*env, 7, random_steps), *env, c, Rng(8));
+    for (int g = 1; g <= 5; ++g) esac.iterate();
+    EXPECT_EQ(esac.step_account().rl_steps, 2 * 200);
+    const auto p = esac.learner().policy().parameters();
+    return std::vector<float>(p.begin(), p.end());
+  };
+  const std::vector<float> by_policy = sac_actor_after_generation_5(0);
+  EXPECT_EQ(sac_actor_after_generation_5(1000), by_policy);
+  EXPECT_NE(sac_actor_after_generation_5(1001), by_policy);
 }
 
 TEST(EsacLoopTest, TheEvaluatedActorIsTheGenerationsBestMember) {
