@@ -78,10 +78,10 @@ def main() -> None:
             continue
         row = last_row(run)
         left = steps - (int(row["steps"]) if row else 0)
-        group = groups.setdefault((label, env), {"runs": 0, "steps": 0, "rates": []})
+        rates_of_job = measured.get((algo, env, tuple(overrides), presets), [])
+        group = groups.setdefault((label, env), {"runs": 0, "steps": 0, "rates": rates_of_job})
         group["runs"] += 1
         group["steps"] += left
-        group["rates"] = measured.get((algo, env, tuple(overrides), presets), [])
 
     print(f"What remains of `{args.sweep}`, one core a run:\n")
     print("| label | env | runs left | steps left | per step: median [range] (runs; kernels) | core-hours |")
