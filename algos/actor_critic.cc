@@ -51,15 +51,16 @@ ActorCritic::ActorCritic(int obs_dim, int act_dim, const ActorCriticConfig& conf
       has_target_actor_(output.target),
       rng_(rng),
       actor_(MlpSpec::of(obs_dim, config.actor_hidden, output.rows > 0 ? output.rows : act_dim,
-                         config.actor_activation, output.activation, config.actor_layer_norm)),
+                         config.actor_activation, output.activation,
+                         config.actor_layer_norm.flags(config.actor_hidden.size()))),
       target_actor_(output.target ? actor_.spec() : MlpSpec{{1, 1}}),
       actor_opt_(actor_.parameter_count(), AdamConfig{.learning_rate = config.actor_lr}) {
   config.validate();
   actor_.init(rng_, config.final_layer_scale);
   if (has_target_actor_) hard_copy(target_actor_, actor_);
-  const MlpSpec critic_spec =
-      MlpSpec::of(obs_dim + act_dim, config.critic_hidden, 1, config.critic_activation,
-                  OutputActivation::linear, config.critic_layer_norm);
+  const MlpSpec critic_spec = MlpSpec::of(
+      obs_dim + act_dim, config.critic_hidden, 1, config.critic_activation,
+      OutputActivation::linear, config.critic_layer_norm.flags(config.critic_hidden.size()));
   for (int i = 0; i < critic_count; ++i) {
     critics_.emplace_back(critic_spec);
     critics_.back().init(rng_, config.final_layer_scale);

@@ -22,8 +22,8 @@ struct ActorCriticConfig {
   std::vector<int> critic_hidden{256, 256};         ///< Critic hidden widths (input [s; a]).
   Activation actor_activation = Activation::relu;   ///< Actor hidden nonlinearity.
   Activation critic_activation = Activation::relu;  ///< Critic hidden nonlinearity.
-  bool actor_layer_norm = false;                    ///< Layer norm in the actor's hidden layers.
-  bool critic_layer_norm = false;                   ///< Layer norm in the critic's hidden layers.
+  LayerNormChoice actor_layer_norm;                 ///< Layer norm in the actor's hidden layers.
+  LayerNormChoice critic_layer_norm;                ///< Layer norm in the critic's hidden layers.
   float final_layer_scale = 1.0f;  ///< Scale of the output layers' initial weights (ERL: 0.1).
   float actor_lr = 3e-4f;          ///< Actor Adam step size.
   float critic_lr = 3e-4f;         ///< Critic Adam step size.

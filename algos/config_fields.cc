@@ -1,5 +1,6 @@
 #include "algos/config_fields.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -8,6 +9,34 @@
 #include "core/nearest_name.h"
 
 namespace aerl {
+
+std::vector<bool> LayerNormChoice::flags(std::size_t hidden_layers) const {
+  if (const bool* all = std::get_if<bool>(&value)) return MlpSpec::all_normed(hidden_layers, *all);
+  const std::vector<bool>& list = std::get<std::vector<bool>>(value);
+  std::vector<bool> out(hidden_layers);
+  for (std::size_t l = 0; l < hidden_layers; ++l) out[l] = list[std::min(l, list.size() - 1)];
+  return out;
+}
+
+ConfigField config_field(std::string name, LayerNormChoice& ref) {
+  return ConfigField{
+      name,
+      [name, &ref](const YAML::Node& node) {
+        try {
+          if (node.IsSequence() && node.size() > 0)
+            ref.value = node.as<std::vector<bool>>();
+          else
+            ref.value = node.as<bool>();
+        } catch (const YAML::Exception&) {
+          throw std::invalid_argument("bad value '" + YAML::Dump(node) + "' for '" + name +
+                                      "': expected true, false or a list of them "
+                                      "(from the first hidden layer on)");
+        }
+      },
+      [&ref] {
+        return std::visit([](const auto& v) { return nlohmann::ordered_json(v); }, ref.value);
+      }};
+}
 
 ConfigFields concat(ConfigFields first, ConfigFields second) {
   for (ConfigField& f : second) first.push_back(std::move(f));

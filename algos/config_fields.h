@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "core/mlp.h"
@@ -79,6 +80,19 @@ inline ConfigField config_field(std::string name, Activation& ref) {
                      },
                      [&ref] { return nlohmann::ordered_json(to_string(ref)); }};
 }
+
+/// Which hidden layers of a network have layer norm: all or none (a boolean), or a list of flags
+/// from the first hidden layer on, its last flag standing for every deeper layer (ERL's critic,
+/// [false, true]: every hidden layer but the first, whatever the depth). config.json records the
+/// form given.
+struct LayerNormChoice {
+  std::variant<bool, std::vector<bool>> value = false;  ///< The boolean or the (non-empty) list.
+  /// The flags of a network of `hidden_layers` hidden layers.
+  [[nodiscard]] std::vector<bool> flags(std::size_t hidden_layers) const;
+};
+
+/// A layer-norm field: true, false, or a non-empty list of booleans (LayerNormChoice).
+ConfigField config_field(std::string name, LayerNormChoice& ref);
 
 /// `first` followed by `second`: the fields of a config made of others.
 ConfigFields concat(ConfigFields first, ConfigFields second);

@@ -6,20 +6,21 @@
 namespace aerl {
 
 /// DDPG's hyperparameters; the defaults are ERL's: actor 128-128 tanh with layer norm
-/// (lr 5e-5), critic 400-300 ELU with layer norm (lr 5e-4, gradient-norm clip 10), γ 0.99,
-/// τ 0.001, batch 128, output layers initialised ×0.1, Ornstein-Uhlenbeck exploration that runs on
-/// across episodes and is neither clipped nor reset.
+/// (lr 5e-5), critic 400-300 ELU with layer norm on the second layer (lr 5e-4, gradient-norm
+/// clip 10), γ 0.99, τ 0.001, batch 128, output layers initialised ×0.1, Ornstein-Uhlenbeck
+/// exploration that runs on across episodes and is neither clipped nor reset.
 ///
-/// ERL's critic sends s and a through separate 200-unit layers and concatenates them; ours feeds
-/// [s; a] to one dense 400-unit layer, a superset of that block structure.
+/// ERL's critic sends s and a through separate 200-unit ELU layers and concatenates them; ours
+/// feeds [s; a] to one dense 400-unit ELU layer, a superset of that block structure. Like ERL's,
+/// it layer-norms its second hidden layer only.
 struct DdpgConfig {
   ActorCriticConfig base{
       .actor_hidden = {128, 128},
       .critic_hidden = {400, 300},
       .actor_activation = Activation::tanh,
       .critic_activation = Activation::elu,
-      .actor_layer_norm = true,
-      .critic_layer_norm = true,
+      .actor_layer_norm = {true},
+      .critic_layer_norm = {std::vector<bool>{false, true}},
       .final_layer_scale = 0.1f,
       .actor_lr = 5e-5f,
       .critic_lr = 5e-4f,

@@ -67,13 +67,14 @@ double epsilon(const EsacConfig& config, double clock);
 
 /// ESAC's generation loop (the authors' main.py). Generation g (from 1) has the clock g·T, T the
 /// env's time limit. Its members are population_size − grad_models copies of the ES parameters θ
-/// and grad_models of the SAC actor's mean network; each is evaluated perturbed by +σ·ε and by
-/// −σ·ε (one episode each, actions clip(μ(s)), no experience stored). Every sac_every
+/// and grad_models of the SAC actor's mean network; each is evaluated perturbed by +σ·ε and by −σ·ε
+/// (one episode each, actions clip(μ(s)), no experience stored: the pair ES.py means, whose second
+/// episode runs unperturbed since its saved state dict shares the parameters). Every sac_every
 /// generations, with probability ε(clock), SAC plays sac_episodes episodes with its own replay
 /// buffer and one update per step, its actions uniformly random while the clock is below its
-/// random_steps. Then θ takes an Adam step along the ES gradient of the
-/// centred ranks of all 2n returns, and every amt_interval clock steps σ is tuned. The evaluated
-/// actor is the generation's best perturbed member. Every episode's steps count (Section 4.2).
+/// random_steps. Then θ takes an Adam step along the ES gradient of the centred ranks of all 2n
+/// returns, and every amt_interval clock steps σ is tuned. The evaluated actor is the generation's
+/// best perturbed member. Every episode's steps count (Section 4.2).
 class EsacAlgorithm final : public Algorithm {
  public:
   /// ESAC around the SAC `learner`, stepping `env`, all draws from `rng`; with `make_env`, the

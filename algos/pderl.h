@@ -31,7 +31,7 @@ struct PderlConfig {
   double mutation_magnitude = 0.05;  ///< σ of the proximal mutation's noise before scaling.
   int mutation_batch = 256;          ///< States of the sensitivity (from the own memory).
   int memory_size = 8000;            ///< Genetic memory: an individual's latest states.
-  int distillation_epochs = 12;      ///< Passes over the child's memory.
+  int distillation_epochs = 12;      ///< Rounds of size/batch minibatches, each drawn anew.
   int distillation_batch = 128;      ///< Minibatch of the behaviour cloning.
   float distillation_lr = 1e-3f;     ///< Adam step size of the child.
   /// The RL actor (and its memory) replaces the slot that ranked worst before the generation's

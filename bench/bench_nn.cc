@@ -34,9 +34,10 @@ const std::vector<Shape>& shapes() {
   static const std::vector<Shape> all{
       {"actor_17-256-256-6", {{17, 256, 256, 6}, Activation::relu, OutputActivation::tanh}},
       {"critic_23-256-256-1", {{23, 256, 256, 1}, Activation::relu, OutputActivation::linear}},
-      {"critic_23-400-300-1", {{23, 400, 300, 1}, Activation::elu, OutputActivation::linear, true}},
+      {"critic_23-400-300-1",
+       {{23, 400, 300, 1}, Activation::elu, OutputActivation::linear, {true, true}}},
       {"actor_17-128-128-6_ln",
-       {{17, 128, 128, 6}, Activation::tanh, OutputActivation::tanh, true}},
+       {{17, 128, 128, 6}, Activation::tanh, OutputActivation::tanh, {true, true}}},
       {"actor_17-64-64-6", {{17, 64, 64, 6}, Activation::relu, OutputActivation::tanh}},
   };
   return all;
@@ -147,7 +148,8 @@ BENCHMARK(BM_Td3Update)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// DDPG as ERL runs it: 128-128 tanh actor and 400-300 ELU critic, both with layer norm, batch 128.
+// DDPG as ERL runs it: 128-128 tanh actor with layer norm, 400-300 ELU critic with layer norm on
+// its second layer, batch 128.
 void BM_DdpgUpdate(benchmark::State& state) {
   learner_update<aerl::Ddpg, aerl::DdpgConfig>(state, 1);
 }

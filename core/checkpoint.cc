@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <stdexcept>
 #include <string>
@@ -90,8 +91,14 @@ std::vector<unsigned char> header_bytes(const Mlp& net, const std::string& env_i
   for (int s : spec.sizes) put<std::uint32_t>(out, static_cast<std::uint32_t>(s));
   put<std::uint8_t>(out, static_cast<std::uint8_t>(spec.hidden));
   put<std::uint8_t>(out, static_cast<std::uint8_t>(spec.output));
-  put<std::uint8_t>(out, spec.layer_norm ? 1 : 0);
+  // Layer norm: 0 none, 1 every hidden layer, 2 one flag byte per hidden layer after the flags.
+  const bool every = !spec.layer_norm.empty() &&
+                     std::all_of(spec.layer_norm.begin(), spec.layer_norm.end(), std::identity());
+  put<std::uint8_t>(out, spec.layer_norm.empty() ? 0 : every ? 1 : 2);
   put<std::uint8_t>(out, normalizer != nullptr ? kHasNormalizer : 0);
+  if (!spec.layer_norm.empty() && !every) {
+    for (const bool normed : spec.layer_norm) put<std::uint8_t>(out, normed ? 1 : 0);
+  }
   put<std::uint64_t>(out, net.parameter_count());
   if (normalizer != nullptr) {
     put<float>(out, normalizer->clip);
@@ -185,13 +192,25 @@ Checkpoint parse_checkpoint(std::span<const unsigned char> bytes, const std::str
   const auto output = r.get<std::uint8_t>("output activation");
   const auto norm = r.get<std::uint8_t>("layer norm");
   const auto flags = r.get<std::uint8_t>("flags");
-  if (hidden > 3 || output > 2 || norm > 1 || flags > (version >= 3 ? kHasNormalizer : 0)) {
+  if (hidden > 3 || output > 2 || norm > 2 || flags > (version >= 3 ? kHasNormalizer : 0)) {
     throw std::runtime_error("checkpoint '" + name +
                              "' has an invalid activation, layer-norm or flags byte");
   }
   spec.hidden = static_cast<Activation>(hidden);
   spec.output = static_cast<OutputActivation>(output);
-  spec.layer_norm = norm == 1;
+  const std::size_t hidden_layers = spec.sizes.size() - 2;
+  if (norm == 1) spec.layer_norm = MlpSpec::all_normed(hidden_layers);
+  if (norm == 2) {
+    for (std::size_t l = 0; l < hidden_layers; ++l) {
+      const auto normed = r.get<std::uint8_t>("layer-norm flag");
+      if (normed > 1) {
+        throw std::runtime_error("checkpoint '" + name + "' has an invalid layer-norm flag");
+      }
+      spec.layer_norm.push_back(normed == 1);
+    }
+    if (std::none_of(spec.layer_norm.begin(), spec.layer_norm.end(), std::identity()))
+      spec.layer_norm.clear();
+  }
 
   const auto count = r.get<std::uint64_t>("parameter count");
   if (count != spec.parameter_count()) {

@@ -102,11 +102,17 @@ OutputActivation parse_output_activation(const std::string& name) {
 }
 
 MlpSpec MlpSpec::of(int in, const std::vector<int>& hidden, int out, Activation hidden_activation,
-                    OutputActivation output_activation, bool layer_norm) {
-  MlpSpec spec{{in}, hidden_activation, output_activation, layer_norm};
+                    OutputActivation output_activation, const std::vector<bool>& layer_norm) {
+  MlpSpec spec{{in}, hidden_activation, output_activation};
+  if (std::find(layer_norm.begin(), layer_norm.end(), true) != layer_norm.end())
+    spec.layer_norm = layer_norm;
   spec.sizes.insert(spec.sizes.end(), hidden.begin(), hidden.end());
   spec.sizes.push_back(out);
   return spec;
+}
+
+std::vector<bool> MlpSpec::all_normed(std::size_t hidden_layers, bool normed) {
+  return normed ? std::vector<bool>(hidden_layers, true) : std::vector<bool>{};
 }
 
 void MlpSpec::validate() const {
@@ -120,6 +126,14 @@ void MlpSpec::validate() const {
                                   std::to_string(sizes[i]) + ", expected ≥ 1");
     }
   }
+  if (!layer_norm.empty() && layer_norm.size() + 2 != sizes.size()) {
+    throw std::invalid_argument("MlpSpec.layer_norm has " + std::to_string(layer_norm.size()) +
+                                " flags, expected one per hidden layer (" +
+                                std::to_string(sizes.size() - 2) + ") or none");
+  }
+  if (!layer_norm.empty() &&
+      std::find(layer_norm.begin(), layer_norm.end(), true) == layer_norm.end())
+    throw std::invalid_argument("MlpSpec.layer_norm has no true flag; none is the empty list");
 }
 
 std::size_t MlpSpec::parameter_count() const {
@@ -127,7 +141,7 @@ std::size_t MlpSpec::parameter_count() const {
   for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
     const std::size_t in = sizes[l], out = sizes[l + 1];
     // Weights and biases, and a gain and a shift per unit of a normed hidden layer.
-    n += in * out + out + (layer_norm && l + 2 < sizes.size() ? 2 * out : 0);
+    n += in * out + out + (normed(static_cast<int>(l)) ? 2 * out : 0);
   }
   return n;
 }

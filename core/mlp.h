@@ -34,17 +34,27 @@ struct MlpSpec {
   std::vector<int> sizes;                              ///< Input, hidden..., output widths.
   Activation hidden = Activation::relu;                ///< Hidden-layer nonlinearity.
   OutputActivation output = OutputActivation::linear;  ///< Output nonlinearity.
-  bool layer_norm = false;  ///< Layer norm between each hidden layer's affine map and activation.
-  /// Throws std::invalid_argument naming the field unless there are ≥ 2 sizes, all ≥ 1.
+  /// Per hidden layer, whether a layer norm sits between its affine map and its activation; empty
+  /// when no layer has one (the one form of "none", so that equal networks have equal specs).
+  std::vector<bool> layer_norm;
+  /// Throws std::invalid_argument naming the field unless there are ≥ 2 sizes, all ≥ 1, and
+  /// layer_norm is empty or has one flag per hidden layer, one of them true.
   void validate() const;
+  /// Whether layer `l` (0 the first hidden layer) is layer-normed; the output layer never is.
+  [[nodiscard]] bool normed(int l) const {
+    return static_cast<std::size_t>(l) < layer_norm.size() && layer_norm[l];
+  }
   /// The number of parameters a network of this shape holds (computed without allocating).
   [[nodiscard]] std::size_t parameter_count() const;
   /// Whether two specs describe the same parameter layout and function.
   bool operator==(const MlpSpec&) const = default;
-  /// The spec of `in` inputs, the `hidden` widths and `out` outputs.
+  /// The spec of `in` inputs, the `hidden` widths and `out` outputs, with layer norm on the
+  /// hidden layers whose flag in `layer_norm` is true (one flag per hidden layer, or none).
   static MlpSpec of(int in, const std::vector<int>& hidden, int out, Activation hidden_activation,
                     OutputActivation output_activation = OutputActivation::linear,
-                    bool layer_norm = false);
+                    const std::vector<bool>& layer_norm = {});
+  /// Flags for `hidden_layers` hidden layers: all true when `normed`, else none (empty).
+  static std::vector<bool> all_normed(std::size_t hidden_layers, bool normed = true);
 };
 
 /// Column-major float matrix, one sample per column.
@@ -141,7 +151,7 @@ class Mlp {
   // chunk's parameter gradient into `grads` (overwritten; empty to skip).
   void forward_columns(int c0, int n);
   void backward_columns(int c0, int n, std::span<float> grads, MatrixMap* grad_input);
-  [[nodiscard]] bool normed(int l) const { return spec_.layer_norm && l + 1 < layer_count(); }
+  [[nodiscard]] bool normed(int l) const { return spec_.normed(l); }
 
   MlpSpec spec_;
   AlignedVector<float> params_;

@@ -171,6 +171,15 @@ TEST(DdpgTest, ByDefaultTheNoiseRunsOnAcrossEpisodesUnclipped) {
   EXPECT_NE(a[0], b[0]) << "only the configured learner restarts its noise at 0";
 }
 
+// ERL's networks (core/ddpg.py): layer norm on both actor layers, on the critic's second only.
+TEST(DdpgTest, ByDefaultTheCriticNormsItsSecondHiddenLayerOnly) {
+  const Ddpg ddpg(3, 2, DdpgConfig{}, Rng(1));
+  EXPECT_EQ(ddpg.actor().spec().layer_norm, (std::vector<bool>{true, true}));
+  EXPECT_EQ(ddpg.critic(0).spec().layer_norm, (std::vector<bool>{false, true}));
+  EXPECT_EQ(ddpg.critic(0).parameter_count(),
+            (5u * 400 + 400) + (400u * 300 + 300 + 2 * 300) + (300u + 1));
+}
+
 TEST(DdpgTest, UpdatesLowerTheTdErrorAndMoveTargetsByTau) {
   DdpgConfig config;
   config.base.actor_hidden = config.base.critic_hidden = {32, 32};

@@ -53,7 +53,7 @@ std::vector<float> params(const Mlp& net) {
 
 // --- Hand-built populations whose every parameter names its origin -------------------------
 
-const MlpSpec kSpec{{2, 16, 16, 1}, Activation::tanh, OutputActivation::tanh, true};
+const MlpSpec kSpec{{2, 16, 16, 1}, Activation::tanh, OutputActivation::tanh, {true, true}};
 
 // Parameter k of individual `id` is 1000·(id + 1) + k (exact in float for these sizes).
 float signature(int id, std::size_t k) {
@@ -265,7 +265,7 @@ TEST(SsneTest, MutationChangesOnlyWeightMatrices) {
 TEST(SsneTest, MutatedFractionFollowsThePublishedCounts) {
   // Per matrix of n entries: mutated with P(U' < 2U) = 3/4, then K ~ uniform [0, ceil(0.1·n))
   // draws with replacement, so E[changed] = 3/4 · E_K[n(1 − (1 − 1/n)^K)].
-  const MlpSpec spec{{40, 50, 1}, Activation::tanh, OutputActivation::tanh, false};
+  const MlpSpec spec{{40, 50, 1}, Activation::tanh, OutputActivation::tanh};
   const ErlConfig c;
   Rng rng(6);
   const int trials = 3000;
@@ -298,7 +298,7 @@ TEST(SsneTest, MutatedFractionFollowsThePublishedCounts) {
 TEST(SsneTest, MutationIsFivePercentSuperFivePercentResetElseNormal) {
   // All weights of layer 0 at w = 1e-3: a normal step (0.1·|w|·z) stays within |w|, a super step
   // (10·|w|·z) leaves it (when |z| > 0.1), a reset lands beyond 0.05 (when |N(0, 1)| > 0.05).
-  const MlpSpec spec{{40, 50, 1}, Activation::tanh, OutputActivation::tanh, false};
+  const MlpSpec spec{{40, 50, 1}, Activation::tanh, OutputActivation::tanh};
   const ErlConfig c;
   Rng rng(8);
   double normal = 0, super = 0, reset = 0;
@@ -325,7 +325,7 @@ TEST(SsneTest, MutationIsFivePercentSuperFivePercentResetElseNormal) {
 }
 
 TEST(SsneTest, MutationClampsWeights) {
-  const MlpSpec spec{{40, 50, 1}, Activation::tanh, OutputActivation::tanh, false};
+  const MlpSpec spec{{40, 50, 1}, Activation::tanh, OutputActivation::tanh};
   ErlConfig c;
   c.super_mutation_prob = 1.0;
   c.reset_prob = 0.0;

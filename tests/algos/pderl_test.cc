@@ -62,7 +62,7 @@ TEST(PderlTest, SensitivityOfALinearLayerIsTheSumOfItsInputs) {
 
 TEST(PderlTest, SensitivityMatchesFiniteDifferencesOfTheSummedOutputs) {
   // √(Σ_k (∂F_k/∂w)²), F_k(θ) = Σ_b y_k(s_b), by central differences in double.
-  Mlp net(MlpSpec{{3, 8, 8, 2}, Activation::tanh, OutputActivation::tanh, true});
+  Mlp net(MlpSpec{{3, 8, 8, 2}, Activation::tanh, OutputActivation::tanh, {true, true}});
   Rng rng(3);
   net.init(rng);
   const Matrix states = random_states(3, 16, 4);
@@ -101,7 +101,7 @@ TEST(PderlTest, SensitivityMatchesFiniteDifferencesOfTheSummedOutputs) {
 }
 
 TEST(PderlTest, ProximalMutationScalesEachWeightsNoiseByItsSensitivity) {
-  Mlp net(MlpSpec{{3, 6, 2}, Activation::tanh, OutputActivation::tanh, true});
+  Mlp net(MlpSpec{{3, 6, 2}, Activation::tanh, OutputActivation::tanh, {true}});
   Rng init(5);
   net.init(init);
   const Matrix states = random_states(3, 32, 6);

@@ -128,5 +128,22 @@ TEST_F(PresetsTest, SetOverridesAnyFieldAndRefusesBadOnes) {
   EXPECT_THROW(apply_override(fields_, "policy_delay=2.5"), std::invalid_argument);
 }
 
+// A layer-norm key takes a boolean (every hidden layer or none) or flags from the first hidden
+// layer on, the last one for every deeper layer; config.json records the form given.
+TEST_F(PresetsTest, LayerNormTakesABooleanOrFlagsFromTheFirstHiddenLayerOn) {
+  EXPECT_EQ(to_json(fields_)["critic_layer_norm"], false);
+  EXPECT_EQ(config_.base.critic_layer_norm.flags(2), std::vector<bool>{});
+  apply_override(fields_, "critic_layer_norm=true");
+  EXPECT_EQ(config_.base.critic_layer_norm.flags(2), (std::vector<bool>{true, true}));
+  apply_override(fields_, "critic_layer_norm=[false, true]");
+  EXPECT_EQ(to_json(fields_)["critic_layer_norm"], nlohmann::ordered_json::parse("[false, true]"));
+  EXPECT_EQ(config_.base.critic_layer_norm.flags(2), (std::vector<bool>{false, true}));
+  EXPECT_EQ(config_.base.critic_layer_norm.flags(3), (std::vector<bool>{false, true, true}));
+  EXPECT_EQ(config_.base.critic_layer_norm.flags(1), std::vector<bool>{false});
+  EXPECT_THROW(apply_override(fields_, "critic_layer_norm=[]"), std::invalid_argument);
+  EXPECT_THROW(apply_override(fields_, "critic_layer_norm=[1.5]"), std::invalid_argument);
+  EXPECT_THROW(apply_override(fields_, "critic_layer_norm=often"), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace aerl

@@ -50,7 +50,7 @@ class CheckpointTest : public ::testing::Test {
 
   static constexpr const char* kEnvId = "Pendulum-v1";
   fs::path dir_, path_;
-  Mlp net_{MlpSpec{{4, 8, 8, 2}, Activation::elu, OutputActivation::tanh, true}};
+  Mlp net_{MlpSpec{{4, 8, 8, 2}, Activation::elu, OutputActivation::tanh, {true, true}}};
   std::vector<char> bytes_;
 };
 
@@ -70,6 +70,25 @@ TEST_F(CheckpointTest, RoundTripKeepsShapeEnvIdAndEveryParameter) {
   for (const auto& entry : fs::directory_iterator(dir_)) {
     EXPECT_EQ(entry.path(), path_) << "temporary file left behind";
   }
+}
+
+// ERL's critic norms its second hidden layer only: layer-norm byte 2 and a flag per hidden layer.
+TEST_F(CheckpointTest, LayerNormOnSomeHiddenLayersRoundTrips) {
+  Mlp net(MlpSpec{{4, 8, 8, 1}, Activation::elu, OutputActivation::linear, {false, true}});
+  Rng rng(6);
+  net.init(rng);
+  save_checkpoint(path_, net, kEnvId);
+  const std::vector<char> bytes = read(path_);
+  EXPECT_EQ(bytes[kFlagsAt + 2], 2);
+  EXPECT_EQ(bytes.size(), kFlagsAt + 4 + 2 + 8 + 8 + net.parameter_count() * 4);
+  const Checkpoint checkpoint = load_checkpoint(path_);
+  EXPECT_EQ(checkpoint.net.spec(), net.spec());
+  EXPECT_TRUE(std::equal(checkpoint.net.parameters().begin(), checkpoint.net.parameters().end(),
+                         net.parameters().begin()));
+  std::vector<char> bad = bytes;
+  bad[kFlagsAt + 4] = 7;
+  write(bad);
+  expect_error("invalid layer-norm flag");
 }
 
 TEST_F(CheckpointTest, VersionThreeCarriesTheObservationNormalizer) {

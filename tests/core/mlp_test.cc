@@ -46,7 +46,7 @@ double loss(Mlp& net, const Matrix& x, const Matrix& c) {
 struct GradCase {
   Activation hidden;
   OutputActivation output;
-  bool layer_norm;
+  std::vector<bool> layer_norm;  ///< Per hidden layer of the 5-7-6-3 network.
 };
 
 class MlpGradientTest : public ::testing::TestWithParam<GradCase> {};
@@ -96,20 +96,21 @@ TEST_P(MlpGradientTest, MatchesCentralDifferences) {
 
 INSTANTIATE_TEST_SUITE_P(
     AllActivations, MlpGradientTest,
-    ::testing::Values(GradCase{Activation::relu, OutputActivation::linear, false},
-                      GradCase{Activation::tanh, OutputActivation::tanh, false},
-                      GradCase{Activation::elu, OutputActivation::linear, false},
-                      GradCase{Activation::leaky_relu, OutputActivation::tanh, false},
-                      GradCase{Activation::relu, OutputActivation::linear, true},
-                      GradCase{Activation::tanh, OutputActivation::tanh, true},
-                      GradCase{Activation::elu, OutputActivation::linear, true},
-                      GradCase{Activation::leaky_relu, OutputActivation::linear, true}));
+    ::testing::Values(GradCase{Activation::relu, OutputActivation::linear, {}},
+                      GradCase{Activation::tanh, OutputActivation::tanh, {}},
+                      GradCase{Activation::elu, OutputActivation::linear, {}},
+                      GradCase{Activation::leaky_relu, OutputActivation::tanh, {}},
+                      GradCase{Activation::relu, OutputActivation::linear, {true, true}},
+                      GradCase{Activation::tanh, OutputActivation::tanh, {true, true}},
+                      GradCase{Activation::elu, OutputActivation::linear, {true, true}},
+                      GradCase{Activation::elu, OutputActivation::linear, {false, true}},
+                      GradCase{Activation::leaky_relu, OutputActivation::linear, {true, true}}));
 
 // A batch of 280 is five chunks (4 × 64, 24), enough for two threads: its outputs are the chunks'
 // own, its gradient the chunks' gradients summed, and neither depends on the thread count, to the
 // last bit.
 TEST(MlpTest, ABatchIsItsChunksWhateverTheThreads) {
-  Mlp net(MlpSpec{{5, 70, 3}, Activation::elu, OutputActivation::tanh, true});
+  Mlp net(MlpSpec{{5, 70, 3}, Activation::elu, OutputActivation::tanh, {true}});
   Rng rng(9);
   net.init(rng);
   const int batch = 280;
@@ -171,7 +172,7 @@ TEST(MlpTest, AWideOneChunkBatchIsTheSameWhateverTheThreads) {
 TEST(MlpTest, ParameterLayoutAndCount) {
   Mlp plain(MlpSpec{{3, 4, 2}});
   EXPECT_EQ(plain.parameter_count(), 3u * 4 + 4 + 4 * 2 + 2);
-  Mlp normed(MlpSpec{{3, 4, 2}, Activation::tanh, OutputActivation::tanh, true});
+  Mlp normed(MlpSpec{{3, 4, 2}, Activation::tanh, OutputActivation::tanh, {true}});
   EXPECT_EQ(normed.parameter_count(), 3u * 4 + 4 + 4 + 4 + 4 * 2 + 2);
   auto view = normed.layer(0);
   EXPECT_EQ(view.weight.data(), normed.parameters().data());
@@ -208,7 +209,7 @@ TEST(MlpTest, ForwardComputesTheAffineMapsAndActivations) {
 }
 
 TEST(MlpTest, LayerNormNormalisesEachSample) {
-  Mlp net(MlpSpec{{3, 4, 1}, Activation::relu, OutputActivation::linear, true});
+  Mlp net(MlpSpec{{3, 4, 1}, Activation::relu, OutputActivation::linear, {true}});
   Rng rng(1);
   net.init(rng);
   // Gain 1, shift 0: before relu each column of the hidden layer has mean 0 and variance ~1.
@@ -225,7 +226,7 @@ TEST(MlpTest, LayerNormNormalisesEachSample) {
 }
 
 TEST(MlpTest, InitIsPyTorchDefaultAndDeterministicPerSeed) {
-  MlpSpec spec{{16, 32, 4}, Activation::relu, OutputActivation::tanh, true};
+  MlpSpec spec{{16, 32, 4}, Activation::relu, OutputActivation::tanh, {true}};
   Mlp a(spec), b(spec), c(spec);
   Rng ra(3), rb(3), rc(4);
   a.init(ra, 0.1f);
@@ -257,7 +258,7 @@ TEST(MlpTest, SoftUpdateMovesByTauAndHardCopyCopies) {
 }
 
 TEST(MlpTest, ActingWithOneObservationDoesNotAllocate) {
-  Mlp net(MlpSpec{{17, 256, 256, 6}, Activation::relu, OutputActivation::tanh, true});
+  Mlp net(MlpSpec{{17, 256, 256, 6}, Activation::relu, OutputActivation::tanh, {true, true}});
   Rng rng(0);
   net.init(rng);
   std::vector<float> obs(17, 0.3f), action(6);
@@ -270,6 +271,14 @@ TEST(MlpTest, ActingWithOneObservationDoesNotAllocate) {
 TEST(MlpTest, RefusesBadShapesAndInputs) {
   EXPECT_THROW(Mlp(MlpSpec{{3}}), std::invalid_argument);
   EXPECT_THROW(Mlp(MlpSpec{{3, 0, 1}}), std::invalid_argument);
+  EXPECT_THROW(Mlp(MlpSpec{{3, 4, 1}, Activation::relu, OutputActivation::linear, {true, true}}),
+               std::invalid_argument)
+      << "two layer-norm flags for one hidden layer";
+  EXPECT_THROW(Mlp(MlpSpec{{3, 4, 1}, Activation::relu, OutputActivation::linear, {false}}),
+               std::invalid_argument)
+      << "no layer normed is the empty list";
+  EXPECT_EQ(MlpSpec::of(3, {4, 4}, 1, Activation::relu, OutputActivation::linear, {false, false}),
+            MlpSpec::of(3, {4, 4}, 1, Activation::relu));
   Mlp net(MlpSpec{{3, 4, 2}});
   std::vector<float> y(2), wrong_y(3);
   EXPECT_THROW(net.forward(std::vector<float>{1, 2}, y), std::invalid_argument);

@@ -233,7 +233,7 @@ ordered_json pderl_json(const Options& o) {
   ddpg.base.critic_hidden = {32, 24};
   ddpg.base.actor_activation = aerl::Activation::tanh;
   ddpg.base.critic_activation = aerl::Activation::elu;
-  ddpg.base.actor_layer_norm = ddpg.base.critic_layer_norm = true;
+  ddpg.base.actor_layer_norm = ddpg.base.critic_layer_norm = {true};
   aerl::Ddpg learner(o.obs_dim, o.act_dim, ddpg, aerl::Rng(o.seed, 1));
   aerl::Mlp actor(learner.actor().spec()), first(actor.spec()), second(actor.spec());
   for (aerl::Mlp* net : {&actor, &first, &second}) net->init(rng);

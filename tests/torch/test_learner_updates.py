@@ -143,12 +143,15 @@ def td3_doc(tmp_path_factory) -> dict:
 
 @pytest.fixture(scope="module")
 def ddpg_doc(tmp_path_factory) -> dict:
-    """Two DDPG updates as ERL runs it (128-128 tanh actor and 400-300 ELU critic with layer norm,
-    critic gradient clipped at norm 10, τ 0.001, batch 128), on rewards of std 100, which make the
-    critic's gradient norm exceed 10 so that the clip is what is compared."""
+    """Two DDPG updates as ERL runs it (128-128 tanh actor with layer norm and 400-300 ELU critic
+    with layer norm on its second layer, critic gradient clipped at norm 10, τ 0.001, batch 128),
+    on rewards of std 100, which make the critic's gradient norm exceed 10 so that the clip is what
+    is compared."""
     doc = run_dump(tmp_path_factory.mktemp("ddpg"), "--algo", "ddpg", "--seed", "4", "--updates", "2",
                    "--reward-std", "100")
-    assert doc["config"]["critic_max_grad_norm"] == 10 and doc["critic_spec"]["layer_norm"]
+    assert doc["config"]["critic_max_grad_norm"] == 10
+    assert doc["actor_spec"]["layer_norm"] == [True, True]
+    assert doc["critic_spec"]["layer_norm"] == [False, True]
     assert doc["critic_spec"]["hidden"] == "elu" and doc["actor_spec"]["hidden"] == "tanh"
     return doc
 

@@ -56,7 +56,7 @@ def build_mlp(spec: dict, flat, dtype: torch.dtype) -> nn.Sequential:
             linear.bias.copy_(take(n_out))
         modules.append(linear)
         if layer + 2 < len(sizes):
-            if spec["layer_norm"]:
+            if spec["layer_norm"] and spec["layer_norm"][layer]:
                 norm = nn.LayerNorm(n_out, dtype=dtype)
                 with torch.no_grad():
                     norm.weight.copy_(take(n_out))
