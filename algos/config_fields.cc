@@ -11,7 +11,7 @@
 namespace aerl {
 
 std::vector<bool> LayerNormChoice::flags(std::size_t hidden_layers) const {
-  if (const bool* all = std::get_if<bool>(&value)) return MlpSpec::all_normed(hidden_layers, *all);
+  if (const bool* all = std::get_if<bool>(&value)) return std::vector<bool>(hidden_layers, *all);
   const std::vector<bool>& list = std::get<std::vector<bool>>(value);
   std::vector<bool> out(hidden_layers);
   for (std::size_t l = 0; l < hidden_layers; ++l) out[l] = list[std::min(l, list.size() - 1)];

@@ -198,19 +198,17 @@ Checkpoint parse_checkpoint(std::span<const unsigned char> bytes, const std::str
   }
   spec.hidden = static_cast<Activation>(hidden);
   spec.output = static_cast<OutputActivation>(output);
-  const std::size_t hidden_layers = spec.sizes.size() - 2;
-  if (norm == 1) spec.layer_norm = MlpSpec::all_normed(hidden_layers);
+  std::vector<bool> normed_layers(spec.sizes.size() - 2, norm == 1);
   if (norm == 2) {
-    for (std::size_t l = 0; l < hidden_layers; ++l) {
+    for (std::size_t l = 0; l < normed_layers.size(); ++l) {
       const auto normed = r.get<std::uint8_t>("layer-norm flag");
       if (normed > 1) {
         throw std::runtime_error("checkpoint '" + name + "' has an invalid layer-norm flag");
       }
-      spec.layer_norm.push_back(normed == 1);
+      normed_layers[l] = normed == 1;
     }
-    if (std::none_of(spec.layer_norm.begin(), spec.layer_norm.end(), std::identity()))
-      spec.layer_norm.clear();
   }
+  spec.set_layer_norm(std::move(normed_layers));
 
   const auto count = r.get<std::uint64_t>("parameter count");
   if (count != spec.parameter_count()) {

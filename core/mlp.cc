@@ -104,15 +104,15 @@ OutputActivation parse_output_activation(const std::string& name) {
 MlpSpec MlpSpec::of(int in, const std::vector<int>& hidden, int out, Activation hidden_activation,
                     OutputActivation output_activation, const std::vector<bool>& layer_norm) {
   MlpSpec spec{{in}, hidden_activation, output_activation};
-  if (std::find(layer_norm.begin(), layer_norm.end(), true) != layer_norm.end())
-    spec.layer_norm = layer_norm;
+  spec.set_layer_norm(layer_norm);
   spec.sizes.insert(spec.sizes.end(), hidden.begin(), hidden.end());
   spec.sizes.push_back(out);
   return spec;
 }
 
-std::vector<bool> MlpSpec::all_normed(std::size_t hidden_layers, bool normed) {
-  return normed ? std::vector<bool>(hidden_layers, true) : std::vector<bool>{};
+void MlpSpec::set_layer_norm(std::vector<bool> flags) {
+  const bool any = std::find(flags.begin(), flags.end(), true) != flags.end();
+  layer_norm = any ? std::move(flags) : std::vector<bool>{};
 }
 
 void MlpSpec::validate() const {

@@ -53,8 +53,8 @@ struct MlpSpec {
   static MlpSpec of(int in, const std::vector<int>& hidden, int out, Activation hidden_activation,
                     OutputActivation output_activation = OutputActivation::linear,
                     const std::vector<bool>& layer_norm = {});
-  /// Flags for `hidden_layers` hidden layers: all true when `normed`, else none (empty).
-  static std::vector<bool> all_normed(std::size_t hidden_layers, bool normed = true);
+  /// Sets layer_norm to `flags` (one per hidden layer), or to none (empty) when no flag is true.
+  void set_layer_norm(std::vector<bool> flags);
 };
 
 /// Column-major float matrix, one sample per column.

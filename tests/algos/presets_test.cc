@@ -132,7 +132,7 @@ TEST_F(PresetsTest, SetOverridesAnyFieldAndRefusesBadOnes) {
 // layer on, the last one for every deeper layer; config.json records the form given.
 TEST_F(PresetsTest, LayerNormTakesABooleanOrFlagsFromTheFirstHiddenLayerOn) {
   EXPECT_EQ(to_json(fields_)["critic_layer_norm"], false);
-  EXPECT_EQ(config_.base.critic_layer_norm.flags(2), std::vector<bool>{});
+  EXPECT_EQ(config_.base.critic_layer_norm.flags(2), (std::vector<bool>{false, false}));
   apply_override(fields_, "critic_layer_norm=true");
   EXPECT_EQ(config_.base.critic_layer_norm.flags(2), (std::vector<bool>{true, true}));
   apply_override(fields_, "critic_layer_norm=[false, true]");
